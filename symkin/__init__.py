@@ -1,0 +1,62 @@
+"""symkin: symbolic velocity and static kinematics of robot manipulators.
+
+symkin derives angular and linear velocities, Jacobians and statics in the
+notation of Ghosal's lecture *Velocity and Static Analysis of Manipulators*,
+keeps them compact, prints them as LaTeX and turns them into fast numeric
+functions.
+
+Examples
+--------
+>>> import symkin
+>>> a, b, g = symkin.coordinates("alpha beta gamma")
+>>> symkin.omega_body(symkin.euler("ZYZ", (a, b, g)))[2]
+alpha_dot*cos(beta) + gamma_dot
+"""
+
+from .angular import (
+    Omega_L,
+    Omega_R,
+    euler_rate_matrix,
+    euler_singularities,
+    omega_body,
+    omega_space,
+    point_velocity,
+)
+from .coords import Coordinate, coordinate, coordinates, coordinates_of, dot, time_derivative
+from .errors import (
+    AxisError,
+    DHError,
+    FrameIndexError,
+    NotARotationError,
+    NotSkewSymmetricError,
+    ShapeError,
+    SymkinError,
+    UnknownSequenceError,
+)
+from .rotation import (
+    EULER_SEQUENCES,
+    check_rotation,
+    euler,
+    is_rotation,
+    rot,
+    rot_x,
+    rot_y,
+    rot_z,
+    skew,
+    vee,
+)
+from .simplify import trig_reduce
+from .singular import Singularity, singular_conditions
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Coordinate", "coordinate", "coordinates", "coordinates_of", "dot", "time_derivative",
+    "rot_x", "rot_y", "rot_z", "rot", "skew", "vee", "euler", "EULER_SEQUENCES",
+    "is_rotation", "check_rotation",
+    "Omega_R", "Omega_L", "omega_space", "omega_body", "euler_rate_matrix",
+    "euler_singularities", "point_velocity",
+    "trig_reduce", "Singularity", "singular_conditions",
+    "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",
+    "UnknownSequenceError", "AxisError", "DHError", "FrameIndexError",
+]

@@ -1,0 +1,61 @@
+"""Exceptions raised by symkin.
+
+Every error symkin raises on bad input derives from :class:`SymkinError`, and
+also from the built-in exception a Python user would expect (``ValueError``
+for a bad value, ``TypeError`` for a bad type), so ``except ValueError`` keeps
+working.
+
+Examples
+--------
+>>> import symkin
+>>> try:
+...     symkin.euler("ZZY", (1, 2, 3))
+... except symkin.SymkinError as exc:
+...     print(type(exc).__name__)
+UnknownSequenceError
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "SymkinError",
+    "ShapeError",
+    "NotARotationError",
+    "NotSkewSymmetricError",
+    "UnknownSequenceError",
+    "AxisError",
+    "DHError",
+    "FrameIndexError",
+]
+
+
+class SymkinError(Exception):
+    """Base class of every error symkin raises on bad input."""
+
+
+class ShapeError(SymkinError, ValueError):
+    """An array or matrix has the wrong shape (e.g. not 3×3)."""
+
+
+class NotARotationError(SymkinError, ValueError):
+    """A matrix is not a proper rotation (not orthonormal, or det ≠ +1)."""
+
+
+class NotSkewSymmetricError(SymkinError, ValueError):
+    """A matrix is not skew-symmetric, so it has no ``vee``."""
+
+
+class UnknownSequenceError(SymkinError, ValueError):
+    """An Euler sequence is not one of the twelve valid ones."""
+
+
+class AxisError(SymkinError, ValueError):
+    """A rotation axis is unusable (zero length, wrong size, unknown name)."""
+
+
+class DHError(SymkinError, ValueError):
+    """A Denavit–Hartenberg row is malformed."""
+
+
+class FrameIndexError(SymkinError, IndexError):
+    """A frame index is out of range for a chain."""
