@@ -45,7 +45,10 @@ from .rotation import (
     skew,
     vee,
 )
-from .simplify import trig_reduce
+from .simplify import simplify, trig_reduce
+from .chain import Fixed, Link, Prismatic, Revolute, SerialChain
+from .propagation import FrameVelocity, LinkVelocities, link_velocities
+from . import robots
 from .singular import Singularity, singular_conditions
 
 __version__ = "0.1.0"
@@ -56,7 +59,9 @@ __all__ = [
     "is_rotation", "check_rotation",
     "Omega_R", "Omega_L", "omega_space", "omega_body", "euler_rate_matrix",
     "euler_singularities", "point_velocity",
-    "trig_reduce", "Singularity", "singular_conditions",
+    "trig_reduce", "simplify", "Singularity", "singular_conditions",
+    "SerialChain", "Link", "Revolute", "Prismatic", "Fixed",
+    "FrameVelocity", "LinkVelocities", "link_velocities", "robots",
     "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",
     "UnknownSequenceError", "AxisError", "DHError", "FrameIndexError",
 ]

@@ -30,7 +30,9 @@ import sympy as sp
 from sympy.polys.polyerrors import CoercionFailed, GeneratorsError, PolynomialError
 from sympy.polys.rings import ring
 
-__all__ = ["trig_reduce", "trig_reduce_matrix"]
+from .coords import Coordinate
+
+__all__ = ["trig_reduce", "trig_reduce_matrix", "simplify"]
 
 
 def _trig_generators(expr: sp.Expr) -> tuple[list, int]:
@@ -104,3 +106,241 @@ def trig_reduce_matrix(M) -> sp.ImmutableMatrix:
     Matrix([[1, 0]])
     """
     return sp.ImmutableMatrix(M.shape[0], M.shape[1], [trig_reduce(e) for e in M])
+
+
+# ---------------------------------------------------------------------------
+# Angle-sum collapse and compact grouping
+# ---------------------------------------------------------------------------
+
+def _is_rate(g) -> bool:
+    return isinstance(g, Coordinate) and g.order >= 1
+
+
+def _poly_terms(expr: sp.Expr, reduce: bool = True) -> dict:
+    """Expanded terms of ``expr`` as ``{frozenset((gen, exp), ...): coeff}``.
+
+    With ``reduce``, the Pythagorean normal form is taken when it has no
+    more terms than the plain expansion (it removes ``sin² + cos²``; it
+    would only lengthen a lone ``sin²``).
+    """
+    gens, n_angles = _trig_generators(expr)
+    if not gens:
+        return {frozenset(): expr} if expr != 0 else {}
+    f = None
+    for domain in (sp.QQ, sp.EX):
+        if domain is sp.QQ and expr.has(sp.Float):
+            continue
+        try:
+            R, *G = ring(gens, domain)
+            f = R(expr)
+            break
+        except (CoercionFailed, GeneratorsError, PolynomialError, ValueError):
+            continue
+    if f is None:
+        return {frozenset(): sp.expand(expr)}
+    if reduce and n_angles:
+        candidates = [f, f.rem([G[2 * i] ** 2 + G[2 * i + 1] ** 2 - 1 for i in range(n_angles)])]
+        # the other direction, cos² → 1 - sin², in a ring with cosines first
+        swapped = list(gens)
+        for i in range(n_angles):
+            swapped[2 * i], swapped[2 * i + 1] = gens[2 * i + 1], gens[2 * i]
+        R2, *G2 = ring(swapped, f.ring.domain)
+        f2 = R2(f.as_expr()).rem([G2[2 * i] ** 2 + G2[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
+        best = min(candidates, key=lambda p: len(p.terms()))
+        if len(f2.terms()) < len(best.terms()):
+            f, gens = f2, swapped
+        else:
+            f = best
+    to_sympy = f.ring.domain.to_sympy
+    out = {}
+    for monom, coeff in f.terms():
+        key = frozenset((gens[i], e) for i, e in enumerate(monom) if e)
+        out[key] = to_sympy(coeff)
+    return out
+
+
+def _mono_expr(key) -> sp.Expr:
+    return sp.Mul(*[g**e for g, e in key])
+
+
+def _terms_expr(terms: dict) -> sp.Expr:
+    return sp.Add(*[c * _mono_expr(k) for k, c in terms.items()])
+
+
+def _collapse_pass(terms: dict) -> tuple[dict, bool]:
+    """One pass of sum/difference-angle collapse over all pairs of arguments.
+
+    For two arguments A, B and each remaining monomial m, the terms
+    ``m (a cAcB + b cAsB + c sAcB + d sAsB)`` are rewritten where the
+    coefficients match exactly: ``a = -d`` gives ``a cos(A+B)``, ``a = d``
+    gives ``a cos(A-B)``, ``b = c`` gives ``b sin(A+B)`` and ``c = -b`` gives
+    ``c sin(A-B)``. Each rewrite turns two terms into one.
+    """
+    args = set()
+    for key in terms:
+        for g, _ in key:
+            if isinstance(g, (sp.sin, sp.cos)):
+                args.add(g.args[0])
+    args = sorted(args, key=sp.default_sort_key)
+    changed = False
+    for ia in range(len(args)):
+        for ib in range(ia + 1, len(args)):
+            A, B = args[ia], args[ib]
+            sA, cA, sB, cB = sp.sin(A), sp.cos(A), sp.sin(B), sp.cos(B)
+            buckets: dict = {}
+            for key, coeff in terms.items():
+                d = dict(key)
+                fa = [g for g in (sA, cA) if d.get(g) == 1]
+                fb = [g for g in (sB, cB) if d.get(g) == 1]
+                if len(fa) != 1 or len(fb) != 1:
+                    continue
+                rest = frozenset((g, e) for g, e in key if g not in (fa[0], fb[0]))
+                kind = ("c" if fa[0] is cA or fa[0] == cA else "s") + ("c" if fb[0] == cB else "s")
+                buckets.setdefault(rest, {})[kind] = (key, coeff)
+            if not buckets:
+                continue
+            new_terms = []
+            for rest, kinds in buckets.items():
+                cc, cs, sc, ss = (kinds.get(k) for k in ("cc", "cs", "sc", "ss"))
+                if cc and ss and cc[1] == -ss[1]:
+                    new_terms.append((rest, cc[1] * sp.cos(A + B), (cc[0], ss[0])))
+                elif cc and ss and cc[1] == ss[1]:
+                    new_terms.append((rest, cc[1] * sp.cos(A - B), (cc[0], ss[0])))
+                if cs and sc and cs[1] == sc[1]:
+                    new_terms.append((rest, cs[1] * sp.sin(A + B), (cs[0], sc[0])))
+                elif cs and sc and sc[1] == -cs[1]:
+                    new_terms.append((rest, sc[1] * sp.sin(A - B), (cs[0], sc[0])))
+            if not new_terms:
+                continue
+            changed = True
+            for rest, value, used in new_terms:
+                for k in used:
+                    terms.pop(k, None)
+                addition = _poly_terms(sp.expand(value * _mono_expr(rest)), reduce=False)
+                for k, c in addition.items():
+                    s = terms.get(k, 0) + c
+                    if s == 0:
+                        terms.pop(k, None)
+                    else:
+                        terms[k] = s
+            return terms, changed  # arguments changed: restart with the new set
+    return terms, changed
+
+
+def _greedy_factor(terms: list[tuple[frozenset, sp.Expr]]) -> sp.Expr:
+    """Nested factoring of a sum of monomials (multivariate Horner, greedy).
+
+    Repeatedly pulls out the factor shared by most terms; a sum whose
+    factors are all distinct (``l1 c1 + l2 c12``) is left as it is.
+    """
+    if len(terms) <= 1:
+        return sp.Add(*[c * _mono_expr(k) for k, c in terms])
+    counts: dict = {}
+    for key, _ in terms:
+        for g, _e in key:
+            counts[g] = counts.get(g, 0) + 1
+    best = None
+    if counts:
+        best = max(counts, key=lambda g: (counts[g], sp.default_sort_key(g) if False else 0))
+        top = counts[best]
+        # deterministic tie-break: among the most frequent, the first in SymPy order
+        best = min((g for g, n in counts.items() if n == top), key=sp.default_sort_key)
+        if top < 2:
+            best = None
+    if best is None:
+        return sp.Add(*[c * _mono_expr(k) for k, c in terms])
+    inner, outer = [], []
+    for key, c in terms:
+        d = dict(key)
+        if best in d:
+            e = d[best]
+            new = frozenset((g, x - 1 if g == best else x) for g, x in key if not (g == best and x == 1))
+            inner.append((new, c))
+        else:
+            outer.append((key, c))
+    return best * _greedy_factor(inner) + _greedy_factor(outer)
+
+
+def _group(terms: dict, group: str | None) -> sp.Expr:
+    if group is None:
+        return _terms_expr(terms)
+    split: dict = {}
+    for key, c in terms.items():
+        rate = frozenset((g, e) for g, e in key if _is_rate(g))
+        rest = frozenset((g, e) for g, e in key if not _is_rate(g))
+        split.setdefault(rate, []).append((rest, c))
+    if group == "rates":
+        out = []
+        for rate, items in split.items():
+            out.append(_mono_expr(rate) * _greedy_factor(items))
+        return sp.Add(*out)
+    if group == "terms":
+        by_rest: dict = {}
+        for rate, items in split.items():
+            for rest, c in items:
+                by_rest.setdefault(rest, []).append((rate, c))
+        by_sum: dict = {}
+        for rest, items in by_rest.items():
+            rsum = sp.factor_terms(sp.Add(*[c * _mono_expr(r) for r, c in items]))
+            coeff, core = rsum.as_coeff_Mul()
+            by_sum.setdefault(core, []).append((rest, coeff))
+        return sp.Add(*[core * _greedy_factor(items) for core, items in by_sum.items()])
+    raise ValueError(f"group must be 'rates', 'terms' or None, not {group!r}")
+
+
+def _simplify_scalar(expr, group):
+    expr = sp.sympify(expr)
+    if expr.is_Atom:
+        return expr
+    terms = _poly_terms(expr)
+    for _ in range(64):
+        terms, changed = _collapse_pass(terms)
+        if not changed:
+            break
+    # composite angles may now pair up as sin² + cos²
+    terms = _poly_terms(_terms_expr(terms))
+    return _group(terms, group)
+
+
+def simplify(expr, group: str | None = "rates"):
+    """Compact form of a kinematic expression, fast.
+
+    Steps, all in sparse polynomial arithmetic on the expanded terms:
+
+    1. normal form modulo ``sin² + cos² = 1`` (kept where it shortens);
+    2. angle-sum collapse: ``cos a cos b - sin a sin b → cos(a+b)``,
+       ``sin a cos b + cos a sin b → sin(a+b)`` and the difference forms,
+       repeated so that sums of three or more angles build up (``c_123``);
+    3. grouping: ``group="rates"`` collects the coefficient of each joint
+       rate (each coefficient is then a column entry of a Jacobian, the
+       form the lecture prints for ``{}^3V_3``), ``group="terms"`` collects
+       each geometric term with its sum of rates (the form of a derivative of
+       a position, as the lecture's eq. 18), ``None`` leaves the sum flat.
+       Coefficients are factored greedily (common link lengths and sines
+       pulled out) where that saves operations.
+
+    The value never changes (each step is an identity) and the result is a
+    fixed point: ``simplify(simplify(e)) == simplify(e)``.
+
+    Parameters
+    ----------
+    expr : sympy expression or Matrix
+    group : {"rates", "terms", None}
+
+    References
+    ----------
+    Ghosal, lecture 19, eqs. 17–18 (the planar 3R velocities as printed).
+
+    Examples
+    --------
+    >>> from symkin import coordinates, dot
+    >>> from symkin.simplify import simplify
+    >>> from sympy import sin, cos, symbols
+    >>> t2, t3 = coordinates("theta_2 theta_3")
+    >>> l1, l2 = symbols("l_1 l_2", positive=True)
+    >>> simplify(l1*dot(t2)*(sin(t2)*cos(t3) + cos(t2)*sin(t3)) + l2*sin(t3)*dot(t2))
+    theta_2_dot*(l_1*sin(theta_2 + theta_3) + l_2*sin(theta_3))
+    """
+    if isinstance(expr, sp.MatrixBase):
+        return sp.ImmutableMatrix(expr.rows, expr.cols, [_simplify_scalar(e, group) for e in expr])
+    return _simplify_scalar(expr, group)

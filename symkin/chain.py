@@ -1,0 +1,515 @@
+"""Serial chains: joints, links, Denavit–Hartenberg rows, forward kinematics.
+
+A chain is a tuple of :class:`Link` steps. Step i takes frame {i-1} to
+frame {i} as ``{}^{i-1}_iT = A · M(q_i) · B`` with constant transforms
+``A`` (``pre``) and ``B`` (``post``) and a joint motion ``M``:
+
+* :class:`Revolute` -- rotation ``rot(axis, θ)`` about a unit axis of the
+  joint frame (θ contains the joint variable, ``θ = q + offset`` allowed);
+* :class:`Prismatic` -- translation ``axis · d`` along a unit axis;
+* :class:`Fixed` -- no motion (a tool frame, a mounting offset).
+
+Modified DH (Craig; the lecture's own, the default) row i holds
+``(α_{i-1}, a_{i-1}, d_i, θ_i)`` and gives ``A = RotX(α_{i-1}) TransX(a_{i-1})``,
+``M = RotZ(θ_i) TransZ(d_i)``, ``B = I``, so the joint axis is ``ẑ_i`` and
+``{}^{i-1}O_i = (a_{i-1}, -sα d_i, cα d_i)``. Standard DH row i holds
+``(θ_i, d_i, a_i, α_i)`` and gives ``A = I``, ``M = RotZ(θ_i) TransZ(d_i)``,
+``B = TransX(a_i) RotX(α_i)``: the joint axis is ``ẑ_{i-1}``.
+
+Chains are immutable values: building one does no symbolic work; transforms
+and velocities are computed on request and cached on the instance.
+
+References
+----------
+Ghosal, lecture 19, eqs. 13–16 (R and P joints, axis along ``ẑ_i``).
+
+Examples
+--------
+>>> from symkin import SerialChain, coordinates
+>>> from sympy import symbols
+>>> t1, t2 = coordinates("theta_1 theta_2")
+>>> l1, l2 = symbols("l_1 l_2", positive=True)
+>>> arm = SerialChain.from_dh([{"theta": t1}, {"a": l1, "theta": t2}, {"a": l2}])
+>>> arm.coordinates
+(theta_1, theta_2)
+>>> arm.origin(3).T
+Matrix([[l_1*cos(theta_1) + l_2*cos(theta_1 + theta_2), l_1*sin(theta_1) + l_2*sin(theta_1 + theta_2), 0]])
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import sympy as sp
+
+from .coords import Coordinate, time_derivative
+from .errors import DHError, FrameIndexError
+from .rotation import _vector3, rot, rot_x, rot_z
+from .simplify import simplify as _simplify
+
+__all__ = [
+    "Joint",
+    "Revolute",
+    "Prismatic",
+    "Fixed",
+    "Link",
+    "SerialChain",
+    "transform",
+    "DH_KEYS",
+]
+
+#: Keys a DH row may have (missing keys are 0).
+DH_KEYS = ("alpha", "a", "d", "theta")
+_ROW_EXTRA_KEYS = ("name", "joint")
+_KEY_HINTS = {
+    "r": "'r' is another name for the link length; use 'a'",
+    "alpha_prev": "write the modified-DH α_{i-1} under 'alpha'",
+    "a_prev": "write the modified-DH a_{i-1} under 'a'",
+    "q": "put the joint variable inside 'theta' (R joint) or 'd' (P joint)",
+    "offset": "write a joint offset inside theta, e.g. theta = q + pi/2",
+    "type": "the joint kind key is 'joint' ('R', 'P' or 'fixed')",
+}
+
+_Z = sp.ImmutableMatrix([0, 0, 1])
+
+
+def transform(R=None, p=None) -> sp.ImmutableMatrix:
+    """Homogeneous 4×4 transform from a rotation and a translation.
+
+    Examples
+    --------
+    >>> from symkin.chain import transform
+    >>> transform(p=(1, 2, 3))[:3, 3].T
+    Matrix([[1, 2, 3]])
+    """
+    R = sp.eye(3) if R is None else sp.Matrix(R)
+    p = sp.zeros(3, 1) if p is None else sp.Matrix(_vector3(p, "translation"))
+    T = sp.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = p
+    return sp.ImmutableMatrix(T)
+
+
+def _R(T):
+    return sp.ImmutableMatrix(T[:3, :3])
+
+
+def _p(T):
+    return sp.ImmutableMatrix(T[:3, 3])
+
+
+# ---------------------------------------------------------------------------
+# Joint kinds: small types with three hooks (motion, rates, variable)
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Joint:
+    """Base class of joint kinds. Subclasses define the three hooks."""
+
+    def motion(self) -> sp.ImmutableMatrix:
+        """The 4×4 joint motion ``M`` in the joint frame."""
+        raise NotImplementedError
+
+    def rates(self) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
+        """Relative ``(ω, v)`` of the joint, described in the moving frame."""
+        raise NotImplementedError
+
+    @property
+    def variable(self) -> Coordinate | None:
+        """The joint variable, or ``None`` for a fixed joint."""
+        return None
+
+
+def _unit_axis(axis) -> sp.ImmutableMatrix:
+    k = _vector3(axis, "joint axis")
+    n2 = sum((e**2 for e in k), sp.S.Zero)
+    if n2.is_number and n2 == 0:
+        raise DHError(f"joint axis has zero length: {tuple(k)}")
+    if n2.is_number and n2 != 1:
+        k = k / sp.sqrt(n2)
+    return sp.ImmutableMatrix(k)
+
+
+def _single_coordinate(expr, what: str) -> Coordinate:
+    cs = [c for c in sp.sympify(expr).atoms(Coordinate) if c.order == 0]
+    if len(cs) != 1:
+        raise DHError(f"{what} must contain exactly one joint coordinate, found {len(cs)}: {expr}")
+    return cs[0]
+
+
+@dataclass(frozen=True)
+class Revolute(Joint):
+    """A rotary (R) joint: rotation by ``angle`` about ``axis``.
+
+    Examples
+    --------
+    >>> from symkin import coordinates
+    >>> from symkin.chain import Revolute
+    >>> q, = coordinates("q")
+    >>> Revolute(q).rates()[0].T
+    Matrix([[0, 0, q_dot]])
+    """
+
+    angle: sp.Expr
+    axis: sp.ImmutableMatrix = field(default=_Z)
+
+    def __post_init__(self):
+        object.__setattr__(self, "angle", sp.sympify(self.angle))
+        object.__setattr__(self, "axis", _unit_axis(self.axis))
+        _single_coordinate(self.angle, "a revolute joint angle")
+
+    @property
+    def variable(self):
+        return _single_coordinate(self.angle, "a revolute joint angle")
+
+    def motion(self):
+        return transform(rot(self.axis, self.angle))
+
+    def rates(self):
+        return self.axis * time_derivative(self.angle), sp.ImmutableMatrix.zeros(3, 1)
+
+
+@dataclass(frozen=True)
+class Prismatic(Joint):
+    """A prismatic (P) joint: translation by ``displacement`` along ``axis``."""
+
+    displacement: sp.Expr
+    axis: sp.ImmutableMatrix = field(default=_Z)
+
+    def __post_init__(self):
+        object.__setattr__(self, "displacement", sp.sympify(self.displacement))
+        object.__setattr__(self, "axis", _unit_axis(self.axis))
+        _single_coordinate(self.displacement, "a prismatic joint displacement")
+
+    @property
+    def variable(self):
+        return _single_coordinate(self.displacement, "a prismatic joint displacement")
+
+    def motion(self):
+        return transform(p=self.axis * self.displacement)
+
+    def rates(self):
+        return sp.ImmutableMatrix.zeros(3, 1), self.axis * time_derivative(self.displacement)
+
+
+@dataclass(frozen=True)
+class Fixed(Joint):
+    """No motion: the frame is rigidly attached to the previous one."""
+
+    def motion(self):
+        return sp.ImmutableMatrix.eye(4)
+
+    def rates(self):
+        z = sp.ImmutableMatrix.zeros(3, 1)
+        return z, z
+
+
+@dataclass(frozen=True)
+class Link:
+    """One step ``{}^{i-1}_iT = pre · joint.motion() · post`` of a chain."""
+
+    joint: Joint
+    pre: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix.eye(4))
+    post: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix.eye(4))
+    name: str | None = None
+    dh: tuple | None = None  # (convention, alpha, a, d, theta) when built from a DH row
+
+    @property
+    def kind(self) -> str:
+        """``"R"``, ``"P"`` or ``"fixed"``."""
+        return {Revolute: "R", Prismatic: "P", Fixed: "fixed"}.get(type(self.joint), type(self.joint).__name__)
+
+    def transform(self) -> sp.ImmutableMatrix:
+        return sp.ImmutableMatrix(self.pre * self.joint.motion() * self.post)
+
+
+# ---------------------------------------------------------------------------
+# DH rows
+# ---------------------------------------------------------------------------
+
+def _row_value(row, key, i):
+    v = row.get(key, 0)
+    if isinstance(v, str):
+        raise DHError(
+            f"row {i}: {key} = {v!r} is a string; give a SymPy expression or number "
+            "(robot files are read with symkin.robotfile, which parses strings safely)"
+        )
+    try:
+        v = sp.sympify(v, strict=True)
+    except (sp.SympifyError, TypeError) as exc:
+        raise DHError(f"row {i}: {key} = {v!r} is not a number or expression ({exc})") from None
+    if isinstance(v, sp.MatrixBase) or not isinstance(v, sp.Expr):
+        raise DHError(f"row {i}: {key} must be a scalar expression, got {type(v).__name__}")
+    if v.has(sp.I) or (v.is_number and v.is_real is False):
+        raise DHError(f"row {i}: {key} = {v} is not real")
+    return v
+
+
+def _dh_link(row, i: int, convention: str) -> Link:
+    if not isinstance(row, Mapping):
+        raise DHError(f"row {i} must be a mapping with keys {', '.join(DH_KEYS)}, got {type(row).__name__}: {row!r}")
+    unknown = [k for k in row if k not in DH_KEYS + _ROW_EXTRA_KEYS]
+    if unknown:
+        k = unknown[0]
+        hint = _KEY_HINTS.get(str(k).lower(), f"allowed keys are {', '.join(DH_KEYS + _ROW_EXTRA_KEYS)}")
+        raise DHError(f"row {i}: unknown key {k!r} ({hint})")
+    alpha, a, d, theta = (_row_value(row, k, i) for k in DH_KEYS)
+    for key, v in (("alpha", alpha), ("a", a)):
+        if v.atoms(Coordinate):
+            raise DHError(f"row {i}: {key} = {v} contains a joint coordinate; only theta (R) or d (P) may")
+    in_theta = [c for c in theta.atoms(Coordinate)]
+    in_d = [c for c in d.atoms(Coordinate)]
+    both = set(in_theta) & set(in_d)
+    if both:
+        raise DHError(f"row {i}: coordinate {sorted(both, key=str)[0]} appears in both theta and d")
+    if in_theta and in_d:
+        raise DHError(f"row {i}: both theta ({theta}) and d ({d}) contain coordinates; a joint has one variable")
+    if len(in_theta) > 1 or len(in_d) > 1:
+        raise DHError(f"row {i}: more than one joint coordinate in one row: {in_theta or in_d}")
+    declared = row.get("joint")
+    kind = "R" if in_theta else "P" if in_d else "fixed"
+    if declared is not None:
+        norm = {"r": "R", "revolute": "R", "p": "P", "prismatic": "P", "fixed": "fixed"}.get(str(declared).lower())
+        if norm is None:
+            raise DHError(f"row {i}: joint = {declared!r}; expected 'R', 'P' or 'fixed'")
+        if norm != kind:
+            where = {"R": "theta", "P": "d", "fixed": "neither theta nor d"}[kind]
+            raise DHError(f"row {i}: declared a {norm} joint but the coordinate is in {where}")
+    if convention == "modified":
+        A_rot = transform(rot_x(alpha), (a, 0, 0))
+        post = sp.ImmutableMatrix.eye(4)
+    else:
+        A_rot = sp.ImmutableMatrix.eye(4)
+        post = transform(rot_x(alpha), (a, 0, 0))
+    if kind == "R":
+        pre = sp.ImmutableMatrix(A_rot * transform(p=(0, 0, d)))
+        joint = Revolute(theta)
+    elif kind == "P":
+        pre = sp.ImmutableMatrix(A_rot * transform(rot_z(theta)))
+        joint = Prismatic(d)
+    else:
+        pre = sp.ImmutableMatrix(A_rot * transform(rot_z(theta), (0, 0, d)))
+        joint = Fixed()
+    name = row.get("name")
+    if name is not None and not isinstance(name, str):
+        raise DHError(f"row {i}: name must be a string, got {name!r}")
+    return Link(joint, pre, post, name, (convention, alpha, a, d, theta))
+
+
+# ---------------------------------------------------------------------------
+# The chain
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class SerialChain:
+    """An open kinematic chain of links, frames {0} … {N}.
+
+    Use :meth:`from_dh` to build one from a DH table, or pass ``links``.
+
+    Attributes
+    ----------
+    links : tuple of Link
+        Step i (1-based) takes frame {i-1} to {i}.
+    name : str
+    parameters : dict
+        Published numeric values of the symbolic parameters, if any
+        (use :meth:`subs` to substitute them).
+    """
+
+    links: tuple
+    name: str = "chain"
+    parameters: Mapping = field(default_factory=dict)
+
+    def __post_init__(self):
+        object.__setattr__(self, "links", tuple(self.links))
+        seen = {}
+        for i, link in enumerate(self.links, start=1):
+            if not isinstance(link, Link):
+                raise DHError(f"link {i} is a {type(link).__name__}, not a Link")
+            q = link.joint.variable
+            if q is not None:
+                if q in seen:
+                    raise DHError(f"coordinate {q} appears in rows {seen[q]} and {i}; each joint needs its own")
+                seen[q] = i
+        object.__setattr__(self, "parameters", dict(self.parameters))
+
+    # -- construction -------------------------------------------------------
+    @classmethod
+    def from_dh(cls, rows: Sequence[Mapping], convention: str = "modified", name: str = "chain",
+                parameters: Mapping | None = None) -> "SerialChain":
+        """Build a chain from Denavit–Hartenberg rows.
+
+        Parameters
+        ----------
+        rows : sequence of mappings
+            Keys ``alpha``, ``a``, ``d``, ``theta`` (missing keys are 0),
+            optionally ``name`` and ``joint`` (``"R"``, ``"P"``, ``"fixed"``,
+            checked against where the coordinate is). The joint variable is
+            the coordinate in ``theta`` (R) or in ``d`` (P); a row with no
+            coordinate is a fixed frame (a tool).
+        convention : {"modified", "standard"}
+            ``"modified"`` (Craig, the lecture's): row i is
+            ``(α_{i-1}, a_{i-1}, d_i, θ_i)``. ``"standard"``: row i is
+            ``(θ_i, d_i, a_i, α_i)``.
+        name : str
+        parameters : mapping, optional
+            Numeric values of the symbolic parameters.
+
+        Raises
+        ------
+        DHError
+            For a row that is not a mapping, an unknown key, a coordinate in
+            both θ and d or in two rows, a coordinate in α or a.
+
+        Examples
+        --------
+        >>> from symkin import SerialChain, coordinates
+        >>> q1, d2 = coordinates("theta_1 d_2")
+        >>> SerialChain.from_dh([{"theta": q1}, {"d": d2}]).kinds
+        ('R', 'P')
+        """
+        if convention not in ("modified", "standard"):
+            raise DHError(f"convention must be 'modified' or 'standard', not {convention!r}")
+        if isinstance(rows, Mapping) or isinstance(rows, (str, bytes)):
+            raise DHError("rows must be a sequence of mappings, one per frame")
+        links = tuple(_dh_link(r, i, convention) for i, r in enumerate(rows, start=1))
+        if not links:
+            raise DHError("a chain needs at least one row")
+        return cls(links, name, parameters or {})
+
+    # -- structure ----------------------------------------------------------
+    @property
+    def n_frames(self) -> int:
+        """Number of frames after the base: frames are 0 … n_frames."""
+        return len(self.links)
+
+    @property
+    def kinds(self) -> tuple[str, ...]:
+        """Joint kind of each step (``'R'``, ``'P'``, ``'fixed'``)."""
+        return tuple(link.kind for link in self.links)
+
+    @property
+    def coordinates(self) -> tuple[Coordinate, ...]:
+        """The joint variables, in order."""
+        return tuple(link.joint.variable for link in self.links if link.joint.variable is not None)
+
+    @property
+    def rates(self) -> tuple[Coordinate, ...]:
+        """The joint rates ``q̇``, in order."""
+        return tuple(q.rate for q in self.coordinates)
+
+    @property
+    def dof(self) -> int:
+        return len(self.coordinates)
+
+    def joint_frame(self, q) -> int:
+        """The frame index whose step holds the joint variable ``q``."""
+        for i, link in enumerate(self.links, start=1):
+            if link.joint.variable == q:
+                return i
+        raise KeyError(f"{q} is not a joint variable of {self.name}")
+
+    def _check_index(self, i, what="frame") -> int:
+        if isinstance(i, bool) or not isinstance(i, int):
+            raise FrameIndexError(f"{what} index must be an int, got {i!r}")
+        if i < 0:
+            i += self.n_frames + 1
+        if not 0 <= i <= self.n_frames:
+            raise FrameIndexError(f"{what} {i} is out of range: {self.name} has frames 0 … {self.n_frames}")
+        return i
+
+    # -- forward kinematics -------------------------------------------------
+    @cached_property
+    def _base_transforms(self) -> tuple:
+        Ts = [sp.ImmutableMatrix.eye(4)]
+        for link in self.links:
+            T = Ts[-1] * link.transform()
+            Ts.append(transform(_simplify(_R(T)), _simplify(_p(T))))
+        return tuple(Ts)
+
+    def transform(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
+        """``{}^j_iT``: the pose of frame {i} described in frame {j}.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().transform(2, 1)[:3, 3].T
+        Matrix([[l_2*cos(theta_2), l_2*sin(theta_2), 0]])
+        """
+        i, j = self._check_index(i), self._check_index(j)
+        if j == 0:
+            return self._base_transforms[i]
+        if i < j:
+            return _inverse(self.transform(j, i))
+        T = sp.ImmutableMatrix.eye(4)
+        for link in self.links[j:i]:
+            T = T * link.transform()
+        return transform(_simplify(_R(T)), _simplify(_p(T)))
+
+    def rotation(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
+        """``{}^j_iR``."""
+        return _R(self.transform(i, j))
+
+    def origin(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
+        """``{}^jO_i``: the origin of frame {i} described in frame {j}."""
+        return _p(self.transform(i, j))
+
+    # -- parameters ---------------------------------------------------------
+    def subs(self, values: Mapping | None = None) -> "SerialChain":
+        """A new chain with parameter values substituted (default: published ones).
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().subs({"l_1": 1, "l_2": 2}).origin(3)[0]
+        cos(theta_1) + 2*cos(theta_1 + theta_2)
+        """
+        values = dict(self.parameters if values is None else values)
+        by_name = {}
+        for link in self.links:
+            for M in (link.pre, link.post, link.joint.motion()):
+                for s in M.free_symbols:
+                    by_name[s.name] = s
+        rep = {}
+        for k, v in values.items():
+            key = by_name.get(k) if isinstance(k, str) else k
+            if key is not None:
+                rep[key] = sp.sympify(v)
+        new_links = []
+        for link in self.links:
+            j = link.joint
+            if isinstance(j, Revolute):
+                j = Revolute(j.angle.xreplace(rep), j.axis.xreplace(rep))
+            elif isinstance(j, Prismatic):
+                j = Prismatic(j.displacement.xreplace(rep), j.axis.xreplace(rep))
+            dh = None if link.dh is None else (link.dh[0],) + tuple(sp.sympify(x).xreplace(rep) for x in link.dh[1:])
+            new_links.append(Link(j, link.pre.xreplace(rep), link.post.xreplace(rep), link.name, dh))
+        return SerialChain(tuple(new_links), self.name, {})
+
+    # -- velocities (symkin.propagation) -------------------------------------
+    def link_velocities(self, simplify=_simplify):
+        """Velocities of every frame by outward propagation (eqs. 13–16).
+
+        See :func:`symkin.propagation.link_velocities`.
+        """
+        from .propagation import link_velocities
+
+        if simplify is _simplify:
+            return self._link_velocities_default
+        return link_velocities(self, simplify)
+
+    @cached_property
+    def _link_velocities_default(self):
+        from .propagation import link_velocities
+
+        return link_velocities(self, _simplify)
+
+    def __repr__(self) -> str:
+        return f"SerialChain({self.name!r}, {''.join(k if k != 'fixed' else 'F' for k in self.kinds)}, dof={self.dof})"
+
+
+def _inverse(T) -> sp.ImmutableMatrix:
+    R, p = _R(T), _p(T)
+    return transform(R.T, (-R.T * p).applyfunc(_simplify))

@@ -1,0 +1,180 @@
+"""Link-by-link velocity propagation, outward from the base (eqs. 13–16).
+
+For step i of a chain, ``{}^{i-1}_iT = A · M(q_i) · B`` (see
+:mod:`symkin.chain`). With ``{}^{i-1}O_i`` the origin of the moving joint
+frame in {i-1} and ``{}^i_{i-1}R`` its rotation,
+
+* R joint (eqs. 13–14): ``{}^iω_i = {}^i_{i-1}R {}^{i-1}ω_{i-1} + θ̇_i k̂`` and
+  ``{}^iV_i = {}^i_{i-1}R ({}^{i-1}V_{i-1} + {}^{i-1}ω_{i-1} × {}^{i-1}O_i)``;
+* P joint (eqs. 15–16): ``{}^iω_i = {}^i_{i-1}R {}^{i-1}ω_{i-1}`` and
+  ``{}^iV_i = {}^i_{i-1}R ({}^{i-1}V_{i-1} + {}^{i-1}ω_{i-1} × {}^{i-1}O_i) + ḋ_i k̂``;
+* a constant ``B`` (standard DH, tool offsets) is one more rigid step.
+
+``{}^iω_i`` and ``{}^iV_i`` are the velocities of frame i relative to {0},
+described in {i}: they are not zero. Each component is simplified as it is
+built (:func:`symkin.simplify.simplify`, grouped by joint rates), so
+expressions stay compact all the way out.
+
+References
+----------
+Ghosal, lecture 19, eqs. 13–18.
+
+Examples
+--------
+>>> from symkin.robots import planar_3r
+>>> vel = planar_3r().link_velocities()
+>>> vel[2].v.T
+Matrix([[theta_1_dot*l_1*sin(theta_2), theta_1_dot*l_1*cos(theta_2), 0]])
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import partial
+
+import sympy as sp
+
+from .simplify import simplify as _simplify
+
+__all__ = ["FrameVelocity", "LinkVelocities", "link_velocities"]
+
+
+@dataclass(frozen=True)
+class FrameVelocity:
+    """Angular and linear velocity of one frame, relative to {0}.
+
+    Attributes
+    ----------
+    frame : int
+        The frame i whose origin and orientation move.
+    omega : ImmutableMatrix
+        ``{}^jω_i`` (3×1).
+    v : ImmutableMatrix
+        ``{}^jV_i``, velocity of the origin O_i (3×1).
+    described_in : int
+        j, the frame whose axes the components refer to.
+    """
+
+    frame: int
+    omega: sp.ImmutableMatrix
+    v: sp.ImmutableMatrix
+    described_in: int
+
+    @property
+    def twist(self) -> sp.ImmutableMatrix:
+        """``[V; ω]`` (6×1), linear first as in the lecture."""
+        return sp.ImmutableMatrix.vstack(self.v, self.omega)
+
+
+class LinkVelocities(Sequence):
+    """Velocities of frames 0 … N of a chain (a read-only sequence).
+
+    ``vel[i]`` is a :class:`FrameVelocity`; :meth:`in_frame` describes all
+    of them in another frame, :meth:`base` in {0}.
+    """
+
+    def __init__(self, chain, entries, described_in=None, simplify=None):
+        self._chain = chain
+        self._entries = tuple(entries)
+        self._described_in = described_in
+        self._simplify = simplify
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return self._entries[i]
+        return self._entries[self._chain._check_index(i)]
+
+    def __len__(self):
+        return len(self._entries)
+
+    @property
+    def chain(self):
+        return self._chain
+
+    def in_frame(self, j: int, group: str | None = "terms") -> "LinkVelocities":
+        """The same velocities described in frame {j}: ``{}^jω_i = {}^j_iR {}^iω_i``.
+
+        Components are regrouped by geometric term (``l_2 s_{12}(θ̇_1+θ̇_2)``),
+        the form of a derivative of a position (the lecture's eq. 18).
+        """
+        j = self._chain._check_index(j)
+        simp = self._simplify if self._simplify is not _DEFAULT else partial(_simplify, group=group)
+        out = []
+        for e in self._entries:
+            if e.described_in == j:
+                out.append(e)
+                continue
+            R = self._chain.rotation(e.frame, j)
+            w = R * e.omega
+            v = R * e.v
+            if simp is not None:
+                w, v = simp(w), simp(v)
+            out.append(FrameVelocity(e.frame, sp.ImmutableMatrix(w), sp.ImmutableMatrix(v), j))
+        return LinkVelocities(self._chain, out, j, self._simplify)
+
+    def base(self) -> "LinkVelocities":
+        """Velocities described in {0} (``{}^0ω_i``, ``{}^0V_i``)."""
+        return self.in_frame(0)
+
+    def __repr__(self):
+        where = "own frames" if self._described_in is None else f"frame {self._described_in}"
+        return f"<LinkVelocities of {self._chain.name}: {len(self)} frames, described in {where}>"
+
+
+_DEFAULT = _simplify
+
+
+def link_velocities(chain, simplify: Callable | None = _simplify) -> LinkVelocities:
+    """Outward propagation of ``{}^iω_i`` and ``{}^iV_i`` for frames 0 … N.
+
+    Parameters
+    ----------
+    chain : SerialChain
+    simplify : callable or None
+        Applied to each 3-vector as it is built. The default groups by
+        joint rates (the lecture's printed form of ``{}^3V_3``); any callable
+        taking an expression or matrix works (e.g. ``sympy.trigsimp``);
+        ``None`` keeps the raw products.
+
+    Returns
+    -------
+    LinkVelocities
+        Entry i holds frame i's velocities described in frame i.
+
+    References
+    ----------
+    Ghosal, lecture 19, eqs. 13 and 14 (R joints), 15 and 16 (P joints).
+
+    Examples
+    --------
+    >>> from symkin.robots import planar_3r
+    >>> from symkin.propagation import link_velocities
+    >>> link_velocities(planar_3r())[3].omega.T
+    Matrix([[0, 0, theta_1_dot + theta_2_dot + theta_3_dot]])
+    """
+    if simplify is _simplify:
+        simp = partial(_simplify, group="rates")
+    else:
+        simp = simplify
+    zero = sp.ImmutableMatrix.zeros(3, 1)
+    w, v = zero, zero
+    entries = [FrameVelocity(0, zero, zero, 0)]
+    for i, link in enumerate(chain.links, start=1):
+        RA, pA = link.pre[:3, :3], link.pre[:3, 3]
+        M = link.joint.motion()
+        RM, pM = M[:3, :3], M[:3, 3]
+        O = pA + RA * pM                       # {}^{i-1}O_i of the moving joint frame
+        R_back = (RA * RM).T                   # {}^i_{i-1}R
+        w_rel, v_rel = link.joint.rates()
+        v = R_back * (v + w.cross(O)) + v_rel  # eqs. 14 / 16
+        w = R_back * w + w_rel                 # eqs. 13 / 15
+        if link.post != sp.eye(4):             # a constant offset B: one rigid step more
+            RB, pB = link.post[:3, :3], link.post[:3, 3]
+            v = RB.T * (v + w.cross(pB))
+            w = RB.T * w
+        if simp is not None:
+            w, v = simp(sp.ImmutableMatrix(w)), simp(sp.ImmutableMatrix(v))
+        w, v = sp.ImmutableMatrix(w), sp.ImmutableMatrix(v)
+        entries.append(FrameVelocity(i, w, v, i))
+    return LinkVelocities(chain, entries, None, simplify)
