@@ -435,8 +435,8 @@ class SerialChain:
         Examples
         --------
         >>> from symkin.robots import planar_2r
-        >>> planar_2r().transform(2, 1)[:3, 3].T
-        Matrix([[l_2*cos(theta_2), l_2*sin(theta_2), 0]])
+        >>> planar_2r().transform(3, 1)[:3, 3].T
+        Matrix([[l_1 + l_2*cos(theta_2), l_2*sin(theta_2), 0]])
         """
         i, j = self._check_index(i), self._check_index(j)
         if j == 0:
