@@ -422,7 +422,7 @@ def check_rotation(R, what: str = "matrix") -> sp.ImmutableMatrix:
     ...
     symkin.errors.NotARotationError: matrix is not a rotation: R Rᵀ differs from the identity by 3 (entry [2, 2])
     """
-    from .simplify import trig_reduce
+    from .simplify import is_trig_zero
 
     R = as_matrix(R, (3, 3), what)
     A = _numeric_array(R) if not R.free_symbols else None
@@ -441,10 +441,10 @@ def check_rotation(R, what: str = "matrix") -> sp.ImmutableMatrix:
     G = R * R.T
     for i in range(3):
         for j in range(i, 3):
-            d = trig_reduce(G[i, j] - (1 if i == j else 0))
-            if d != 0:
+            d = G[i, j] - (1 if i == j else 0)
+            if not is_trig_zero(d):
                 raise NotARotationError(
-                    f"{what} is not a rotation: (R Rᵀ)[{i},{j}] - δ reduces to {d}, not 0 "
+                    f"{what} is not a rotation: (R Rᵀ)[{i},{j}] - δ does not reduce to 0 "
                     "(pass check=False if it is a rotation SymPy cannot recognise)"
                 )
     return R

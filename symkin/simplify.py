@@ -32,7 +32,7 @@ from sympy.polys.rings import ring
 
 from .coords import Coordinate
 
-__all__ = ["trig_reduce", "trig_reduce_matrix", "simplify"]
+__all__ = ["trig_reduce", "trig_reduce_matrix", "simplify", "is_trig_zero", "trig_equal"]
 
 
 def _trig_generators(expr: sp.Expr) -> tuple[list, int]:
@@ -92,6 +92,47 @@ def trig_reduce(expr) -> sp.Expr:
             f = f.rem([G[2 * i] ** 2 + G[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
         return f.as_expr()
     return sp.expand(expr)
+
+
+def is_trig_zero(expr) -> bool:
+    """Exact zero test for trigonometric polynomials.
+
+    First the fast normal form; if that is not already zero, sines and
+    cosines of angle sums are expanded (``sin(a+b) → sa cb + ca sb``) and
+    the normal form is taken again, which makes the test complete for
+    polynomials in sines and cosines of integer combinations of angles.
+
+    Examples
+    --------
+    >>> from sympy import symbols, sin, cos
+    >>> from symkin.simplify import is_trig_zero
+    >>> a, b = symbols("a b", real=True)
+    >>> is_trig_zero(sin(a + b) - sin(a)*cos(b) - cos(a)*sin(b)), is_trig_zero(sin(a))
+    (True, False)
+    """
+    r = trig_reduce(expr)
+    if r == 0:
+        return True
+    return trig_reduce(sp.expand_trig(r)) == 0
+
+
+def trig_equal(a, b) -> bool:
+    """Whether two expressions or matrices are identically equal (see :func:`is_trig_zero`).
+
+    Examples
+    --------
+    >>> from sympy import symbols, cos, sin, Matrix
+    >>> from symkin.simplify import trig_equal
+    >>> x = symbols("x", real=True)
+    >>> trig_equal(Matrix([cos(2*x)]), Matrix([cos(x)**2 - sin(x)**2]))
+    True
+    """
+    if isinstance(a, sp.MatrixBase) or isinstance(b, sp.MatrixBase):
+        A, B = sp.Matrix(a), sp.Matrix(b)
+        if A.shape != B.shape:
+            return False
+        return all(is_trig_zero(x - y) for x, y in zip(A, B))
+    return is_trig_zero(sp.sympify(a) - sp.sympify(b))
 
 
 def trig_reduce_matrix(M) -> sp.ImmutableMatrix:
