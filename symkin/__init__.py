@@ -10,7 +10,7 @@ Examples
 >>> import symkin
 >>> a, b, g = symkin.coordinates("alpha beta gamma")
 >>> symkin.omega_body(symkin.euler("ZYZ", (a, b, g)))[2]
-alpha_dot*cos(beta) + gamma_dot
+cos(beta)*alpha_dot + gamma_dot
 """
 
 from .angular import (
@@ -49,6 +49,9 @@ from .simplify import simplify, trig_reduce
 from .chain import Fixed, Link, Prismatic, Revolute, SerialChain
 from .propagation import FrameVelocity, LinkVelocities, link_velocities
 from . import robots
+from .latex import LectureLatexPrinter, latex
+from .latex import quantity as latex_quantity
+from .document import Derivation
 from .singular import Singularity, singular_conditions
 
 __version__ = "0.1.0"
@@ -62,6 +65,7 @@ __all__ = [
     "trig_reduce", "simplify", "Singularity", "singular_conditions",
     "SerialChain", "Link", "Revolute", "Prismatic", "Fixed",
     "FrameVelocity", "LinkVelocities", "link_velocities", "robots",
+    "LectureLatexPrinter", "latex", "latex_quantity", "Derivation",
     "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",
     "UnknownSequenceError", "AxisError", "DHError", "FrameIndexError",
 ]

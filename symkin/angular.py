@@ -26,7 +26,7 @@ Examples
 >>> from symkin import coordinates, euler, omega_space
 >>> a, b, g = coordinates("alpha beta gamma")
 >>> omega_space(euler("ZYZ", (a, b, g))).T
-Matrix([[-beta_dot*sin(alpha) + gamma_dot*sin(beta)*cos(alpha), beta_dot*cos(alpha) + gamma_dot*sin(alpha)*sin(beta), alpha_dot + gamma_dot*cos(beta)]])
+Matrix([[-sin(alpha)*beta_dot + sin(beta)*cos(alpha)*gamma_dot, sin(alpha)*sin(beta)*gamma_dot + cos(alpha)*beta_dot, cos(beta)*gamma_dot + alpha_dot]])
 """
 
 from __future__ import annotations

@@ -26,7 +26,7 @@ Examples
 >>> theta, = coordinates("theta")
 >>> l = Symbol("l", positive=True)
 >>> time_derivative(l * sin(theta))
-theta_dot*l*cos(theta)
+l*cos(theta)*theta_dot
 >>> latex(dot(theta))
 '\\\\dot{\\\\theta}'
 """
@@ -44,6 +44,7 @@ from sympy.printing.pretty.stringpict import prettyForm
 
 __all__ = [
     "Coordinate",
+    "Rate",
     "coordinates",
     "coordinate",
     "dot",
@@ -103,6 +104,8 @@ class Coordinate(sp.Symbol):
             raise ValueError(f"derivative order must be a non-negative int, not {order!r}")
         assumptions.setdefault("real", True)
         cls._sanitize(assumptions, cls)
+        if cls is Coordinate and order > 0:
+            cls = Rate
         return Coordinate._new_cached(cls, name, order, **assumptions)
 
     @staticmethod
@@ -162,6 +165,29 @@ class Coordinate(sp.Symbol):
     def _sympyrepr(self, printer):
         extra = "" if self.order == 0 else f", order={self.order}"
         return f"Coordinate({self.base_name!r}{extra})"
+
+
+class Rate(Coordinate):
+    """The time derivative of a :class:`Coordinate` (made by ``dot(q)``).
+
+    A separate class only so that rates sort after lengths and sines in
+    products: ``l_1*sin(theta_2)*theta_1_dot`` prints in the lecture's
+    order ``l_1 s_2 \\dot{\\theta}_1``.
+
+    Examples
+    --------
+    >>> from symkin import coordinates, dot
+    >>> from sympy import Symbol, sin
+    >>> q, = coordinates("q")
+    >>> Symbol("l") * sin(q) * dot(q)
+    l*sin(q)*q_dot
+    """
+
+    __slots__ = ()
+
+    @classmethod
+    def class_key(cls):
+        return 4, 50, cls.__name__
 
 
 def coordinates(names: str | Iterable[str], **assumptions) -> tuple[Coordinate, ...]:
@@ -277,8 +303,8 @@ def time_derivative(expr):
     >>> q, = coordinates("q")
     >>> time_derivative(Matrix([cos(q), q**2]))
     Matrix([
-    [-q_dot*sin(q)],
-    [   2*q*q_dot]])
+    [-sin(q)*q_dot],
+    [    2*q*q_dot]])
     """
     if isinstance(expr, sp.MatrixBase):
         return sp.ImmutableMatrix(expr.rows, expr.cols, [time_derivative(e) for e in expr])

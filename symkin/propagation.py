@@ -24,7 +24,7 @@ Examples
 >>> from symkin.robots import planar_3r
 >>> vel = planar_3r().link_velocities()
 >>> vel[2].v.T
-Matrix([[theta_1_dot*l_1*sin(theta_2), theta_1_dot*l_1*cos(theta_2), 0]])
+Matrix([[l_1*sin(theta_2)*theta_1_dot, l_1*cos(theta_2)*theta_1_dot, 0]])
 """
 
 from __future__ import annotations
@@ -116,6 +116,33 @@ class LinkVelocities(Sequence):
     def base(self) -> "LinkVelocities":
         """Velocities described in {0} (``{}^0ω_i``, ``{}^0V_i``)."""
         return self.in_frame(0)
+
+    def frame_label(self, i: int) -> str:
+        """Label of frame i in formulas: its link name (``Tool``) or its number."""
+        name = self._chain.links[i - 1].name if i > 0 else None
+        return name if name and name.isalnum() else str(i)
+
+    def to_derivation(self, title: str | None = None):
+        """These velocities as a :class:`symkin.Derivation` (lecture notation).
+
+        References
+        ----------
+        Ghosal, lecture 19, eqs. 13–18.
+        """
+        from .document import Derivation
+        from .latex import quantity
+
+        doc = Derivation(title or f"Link velocities of {self._chain.name}")
+        j = self._described_in
+        for e in self._entries[1:]:
+            lab = self.frame_label(e.frame)
+            ref = lab if j is None else self.frame_label(j) if j else "0"
+            doc.equation(quantity("omega", lab, ref), e.omega)
+            doc.equation(quantity("V", lab, ref), e.v)
+        return doc
+
+    def _repr_latex_(self) -> str:
+        return self.to_derivation()._repr_latex_()
 
     def __repr__(self):
         where = "own frames" if self._described_in is None else f"frame {self._described_in}"

@@ -380,7 +380,7 @@ def simplify(expr, group: str | None = "rates"):
     >>> t2, t3 = coordinates("theta_2 theta_3")
     >>> l1, l2 = symbols("l_1 l_2", positive=True)
     >>> simplify(l1*dot(t2)*(sin(t2)*cos(t3) + cos(t2)*sin(t3)) + l2*sin(t3)*dot(t2))
-    theta_2_dot*(l_1*sin(theta_2 + theta_3) + l_2*sin(theta_3))
+    (l_1*sin(theta_2 + theta_3) + l_2*sin(theta_3))*theta_2_dot
     """
     if isinstance(expr, sp.MatrixBase):
         return sp.ImmutableMatrix(expr.rows, expr.cols, [_simplify_scalar(e, group) for e in expr])

@@ -7,8 +7,8 @@ import sympy as sp
 from symkin import EULER_SEQUENCES, coordinates, dot, euler, omega_body, omega_space
 from conftest import EXACT_TOL
 
-scipy_rotation = pytest.importorskip("scipy.spatial.transform").Rotation
-me = pytest.importorskip("sympy.physics.vector")
+from scipy.spatial.transform import Rotation as scipy_rotation  # test extra: a hard requirement, never skipped
+import sympy.physics.vector as me
 
 angles = coordinates("alpha beta gamma")
 rates = dot(angles)

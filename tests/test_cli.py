@@ -13,8 +13,8 @@ def run(*args):
 def test_demo_prints_eq6_and_eq8_text_and_latex():
     p = run("demo")
     assert p.returncode == 0, p.stderr
-    assert "omega_x^s = -beta_dot*sin(alpha) + gamma_dot*sin(beta)*cos(alpha)" in p.stdout
-    assert "omega_z^b = alpha_dot*cos(beta) + gamma_dot" in p.stdout
+    assert "omega_x^s = -sin(alpha)*beta_dot + sin(beta)*cos(alpha)*gamma_dot" in p.stdout
+    assert "omega_z^b = cos(beta)*alpha_dot + gamma_dot" in p.stdout
     assert r"\dot{\gamma}" in p.stdout and r"\omega_{x}^{s}" in p.stdout
 
 
