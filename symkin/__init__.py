@@ -45,7 +45,7 @@ from .rotation import (
     skew,
     vee,
 )
-from .simplify import simplify, trig_reduce
+from .simplify import count_ops_cse, cse, simplify, trig_equal, trig_reduce
 from .chain import Fixed, Link, Prismatic, Revolute, SerialChain
 from .propagation import FrameVelocity, LinkVelocities, link_velocities
 from . import robots
@@ -62,7 +62,7 @@ __all__ = [
     "is_rotation", "check_rotation",
     "Omega_R", "Omega_L", "omega_space", "omega_body", "euler_rate_matrix",
     "euler_singularities", "point_velocity",
-    "trig_reduce", "simplify", "Singularity", "singular_conditions",
+    "trig_reduce", "simplify", "trig_equal", "cse", "count_ops_cse", "Singularity", "singular_conditions",
     "SerialChain", "Link", "Revolute", "Prismatic", "Fixed",
     "FrameVelocity", "LinkVelocities", "link_velocities", "robots",
     "LectureLatexPrinter", "latex", "latex_quantity", "Derivation",

@@ -316,11 +316,17 @@ class SerialChain:
     parameters : dict
         Published numeric values of the symbolic parameters, if any
         (use :meth:`subs` to substitute them).
+    simplify : callable or None
+        What every result of this chain passes through: symkin's fast
+        :func:`symkin.simplify` by default; any callable ``expr -> expr``
+        (e.g. ``sympy.trigsimp``) or ``None`` for raw products. See
+        :meth:`with_simplify`.
     """
 
     links: tuple
     name: str = "chain"
     parameters: Mapping = field(default_factory=dict)
+    simplify: object = field(default=_simplify, repr=False)
 
     def __post_init__(self):
         object.__setattr__(self, "links", tuple(self.links))
@@ -336,6 +342,22 @@ class SerialChain:
         object.__setattr__(self, "parameters", dict(self.parameters))
 
     # -- construction -------------------------------------------------------
+    def with_simplify(self, simplify) -> "SerialChain":
+        """The same chain with another simplifier (``None`` for none).
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().with_simplify(None).origin(3)[0]
+        l_1*cos(theta_1) + l_2*(-sin(theta_1)*sin(theta_2) + cos(theta_1)*cos(theta_2))
+        """
+        if simplify is not None and not callable(simplify):
+            raise TypeError(f"simplify must be callable or None, not {type(simplify).__name__}")
+        return SerialChain(self.links, self.name, self.parameters, simplify)
+
+    def _simp(self, M):
+        return M if self.simplify is None else sp.ImmutableMatrix(self.simplify(sp.ImmutableMatrix(M)))
+
     @classmethod
     def from_dh(cls, rows: Sequence[Mapping], convention: str = "modified", name: str = "chain",
                 parameters: Mapping | None = None) -> "SerialChain":
@@ -426,7 +448,7 @@ class SerialChain:
         Ts = [sp.ImmutableMatrix.eye(4)]
         for link in self.links:
             T = Ts[-1] * link.transform()
-            Ts.append(transform(_simplify(_R(T)), _simplify(_p(T))))
+            Ts.append(transform(self._simp(_R(T)), self._simp(_p(T))))
         return tuple(Ts)
 
     def transform(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
@@ -442,11 +464,13 @@ class SerialChain:
         if j == 0:
             return self._base_transforms[i]
         if i < j:
-            return _inverse(self.transform(j, i))
+            T = self.transform(j, i)
+            R, p = _R(T), _p(T)
+            return transform(R.T, self._simp(-R.T * p))
         T = sp.ImmutableMatrix.eye(4)
         for link in self.links[j:i]:
             T = T * link.transform()
-        return transform(_simplify(_R(T)), _simplify(_p(T)))
+        return transform(self._simp(_R(T)), self._simp(_p(T)))
 
     def rotation(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
         """``{}^j_iR``."""
@@ -486,30 +510,33 @@ class SerialChain:
                 j = Prismatic(j.displacement.xreplace(rep), j.axis.xreplace(rep))
             dh = None if link.dh is None else (link.dh[0],) + tuple(sp.sympify(x).xreplace(rep) for x in link.dh[1:])
             new_links.append(Link(j, link.pre.xreplace(rep), link.post.xreplace(rep), link.name, dh))
-        return SerialChain(tuple(new_links), self.name, {})
+        return SerialChain(tuple(new_links), self.name, {}, self.simplify)
 
     # -- velocities (symkin.propagation) -------------------------------------
-    def link_velocities(self, simplify=_simplify):
+    def link_velocities(self, simplify=_simplify, progress=None):
         """Velocities of every frame by outward propagation (eqs. 13–16).
 
-        See :func:`symkin.propagation.link_velocities`.
+        ``simplify`` defaults to the chain's own simplifier; the default
+        result is cached on the chain. See
+        :func:`symkin.propagation.link_velocities` for the parameters.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().link_velocities()[2].v.T
+        Matrix([[l_1*sin(theta_2)*theta_1_dot, l_1*cos(theta_2)*theta_1_dot, 0]])
         """
         from .propagation import link_velocities
 
         if simplify is _simplify:
-            return self._link_velocities_default
-        return link_velocities(self, simplify)
-
-    @cached_property
-    def _link_velocities_default(self):
-        from .propagation import link_velocities
-
-        return link_velocities(self, _simplify)
+            simplify = self.simplify
+        if simplify is not _simplify:
+            return link_velocities(self, simplify, progress)
+        cached = self.__dict__.get("_velocities")
+        if cached is None:
+            cached = link_velocities(self, _simplify, progress)
+            self.__dict__["_velocities"] = cached
+        return cached
 
     def __repr__(self) -> str:
         return f"SerialChain({self.name!r}, {''.join(k if k != 'fixed' else 'F' for k in self.kinds)}, dof={self.dof})"
-
-
-def _inverse(T) -> sp.ImmutableMatrix:
-    R, p = _R(T), _p(T)
-    return transform(R.T, (-R.T * p).applyfunc(_simplify))

@@ -5,7 +5,12 @@ Sub-commands
 ``symkin demo``
     Derive the lecture's Z-Y-Z space- and body-fixed angular velocities
     (eqs. 6 and 8) and print them as text and LaTeX.
-``symkin derive euler SEQ [--frame space|body] [--extrinsic] [--format text|latex]``
+``symkin robots``
+    List the robot catalogue.
+``symkin derive [ROBOT] [--what velocities|fk] [--frame N] [--format text|latex] [-o FILE]``
+    Link-by-link velocities (default) or forward kinematics of a catalogue
+    robot; with no ROBOT, the lecture's planar 3R.
+``symkin derive euler SEQ [--frame space|body] [--extrinsic] [--format text|latex] [-o FILE]``
     ω = E (rates) for any of the twelve Euler sequences, with det E's
     singular set.
 
@@ -16,7 +21,7 @@ Examples
 --------
 >>> from symkin.cli import main
 >>> main(["derive", "euler", "ZYX", "--frame", "body"])  # doctest: +ELLIPSIS
-omega^b (ZYX, intrinsic) = E q_dot:
+Z-Y-X Euler angles: body-fixed angular velocity
 ...
 0
 """
@@ -82,9 +87,85 @@ def _cmd_demo(args) -> int:
     return 0
 
 
-def _cmd_derive_euler(args) -> int:
-    _print_euler(args.sequence, args.frame, not args.extrinsic, args.format, sys.stdout)
+class _Progress:
+    """A one-line progress display on stderr (only when stderr is a terminal or forced)."""
+
+    def __init__(self, label: str, enabled: bool):
+        self.label = label
+        self.enabled = enabled
+
+    def __call__(self, i: int, n: int) -> None:
+        if self.enabled:
+            sys.stderr.write(f"\rsymkin: {self.label}: frame {i}/{n}")
+            if i == n:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def _emit(doc, fmt: str, output: str | None) -> None:
+    if fmt == "latex":
+        if output:
+            doc.write(output)
+            sys.stderr.write(f"symkin: wrote {output}\n")
+        else:
+            sys.stdout.write(doc.to_latex())
+        return
+    text = doc.to_text() + "\n"
+    if output:
+        try:
+            with open(output, "w", encoding="utf-8") as fh:
+                fh.write(text)
+        except OSError as exc:
+            raise OSError(f"cannot write {output!r}: {exc.strerror or exc}") from None
+        sys.stderr.write(f"symkin: wrote {output}\n")
+    else:
+        sys.stdout.write(text)
+
+
+def _cmd_derive(args) -> int:
+    from .derive import euler_derivation, robot_derivation
+    from .robots import get
+
+    target = args.target or "planar-3r"
+    if target == "euler":
+        if not args.sequence:
+            raise _Usage("derive euler needs a sequence, e.g. symkin derive euler ZYZ")
+        frame = args.frame or "space"
+        if frame not in ("space", "body"):
+            raise _Usage(f"for Euler angles --frame is 'space' or 'body', not {frame!r}")
+        _emit(euler_derivation(args.sequence, frame, not args.extrinsic), args.format, args.output)
+        return 0
+    if args.sequence:
+        raise _Usage(f"unexpected argument {args.sequence!r} after the robot name")
+    try:
+        chain = get(target)
+    except KeyError as exc:
+        raise _Usage(str(exc.args[0])) from None
+    frame = None
+    if args.frame is not None:
+        try:
+            frame = int(args.frame)
+        except ValueError:
+            raise _Usage(f"--frame for a robot is a frame number, not {args.frame!r}") from None
+    show = args.progress or sys.stderr.isatty()
+    doc = robot_derivation(chain, args.what, frame, progress=_Progress(f"deriving {chain.name}", show))
+    _emit(doc, args.format, args.output)
     return 0
+
+
+def _cmd_robots(args) -> int:
+    from .robots import CATALOGUE
+
+    for name, fn in sorted(CATALOGUE.items()):
+        chain = fn()
+        kinds = "".join(k if k != "fixed" else "" for k in chain.kinds)
+        first = (fn.__doc__ or "").strip().splitlines()[0]
+        sys.stdout.write(f"{name:16s} {kinds:8s} {first}\n")
+    return 0
+
+
+class _Usage(Exception):
+    """A usage error: exit code 2."""
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -99,15 +180,25 @@ def _parser() -> argparse.ArgumentParser:
     d = sub.add_parser("demo", help="derive the lecture's Z-Y-Z angular velocities (eqs. 6, 8)")
     d.set_defaults(func=_cmd_demo)
 
-    der = sub.add_parser("derive", help="derive closed forms")
-    dsub = der.add_subparsers(dest="target", metavar="TARGET")
-    e = dsub.add_parser("euler", help="angular velocity of Euler angles, omega = E q_dot")
-    e.add_argument("sequence", help="one of ZYZ ZXZ YXY YZY XYX XZX XYZ XZY YXZ YZX ZXY ZYX")
-    e.add_argument("--frame", choices=("space", "body"), default="space")
-    e.add_argument("--extrinsic", action="store_true", help="fixed-axis (extrinsic) angles")
-    e.add_argument("--format", choices=("text", "latex"), default="text")
-    e.set_defaults(func=_cmd_derive_euler)
-    der.set_defaults(func=None, parser=der)
+    r = sub.add_parser("robots", help="list the robot catalogue")
+    r.set_defaults(func=_cmd_robots)
+
+    der = sub.add_parser(
+        "derive",
+        help="derive closed forms for a robot or Euler angles",
+        description="symkin derive [ROBOT] ...: a catalogue robot (default planar-3r); "
+                    "symkin derive euler SEQ: angular velocity of Euler angles.",
+    )
+    der.add_argument("target", nargs="?", metavar="ROBOT", help="catalogue name (symkin robots) or 'euler'")
+    der.add_argument("sequence", nargs="?", metavar="SEQ", help="Euler sequence, after 'euler' (e.g. ZYZ)")
+    der.add_argument("--what", choices=("velocities", "fk"), default="velocities")
+    der.add_argument("--frame", help="robot: frame number to describe the last frame's velocity in; "
+                                     "euler: space or body")
+    der.add_argument("--extrinsic", action="store_true", help="Euler angles about fixed axes")
+    der.add_argument("--format", choices=("text", "latex"), default="text")
+    der.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of standard output")
+    der.add_argument("--progress", action="store_true", help="show progress even when stderr is not a terminal")
+    der.set_defaults(func=_cmd_derive)
     return p
 
 
@@ -123,6 +214,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return args.func(args)
+    except _Usage as exc:
+        sys.stderr.write(f"symkin: usage error: {exc}\n")
+        return 2
     except KeyboardInterrupt:
         sys.stderr.write("symkin: interrupted\n")
         return 130

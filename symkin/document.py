@@ -14,13 +14,14 @@ Examples
 >>> t1, = symkin.coordinates("theta_1")
 >>> d = symkin.Derivation("Demo")
 >>> d.equation(symkin.latex_quantity("O", 1, 0) + "_x", cos(t1))
->>> "\\begin{align}" in d.to_latex() and r"c_{1} &= \cos\theta_{1}" in d.to_latex()
+>>> "\\begin{align}" in d.to_latex() and r"$c_{1} = \cos\theta_{1}$" in d.to_latex()
 True
 """
 
 from __future__ import annotations
 
 import os
+import re
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -41,6 +42,7 @@ class _Equation:
 class _Text:
     text: str
     heading: bool = False
+    plain: str | None = None
 
 
 @dataclass
@@ -70,7 +72,7 @@ class Derivation:
     <BLANKLINE>
     Link velocities
     ---------------
-    {}^{2}\mathbf{V}_{2} = [l_1*sin(theta_2)*theta_1_dot, l_1*cos(theta_2)*theta_1_dot, 0]   (eq. 14)
+    ^2 V_2 = [l_1*sin(theta_2)*theta_1_dot, l_1*cos(theta_2)*theta_1_dot, 0]   (eq. 14)
     """
 
     def __init__(self, title: str, author: str | None = None):
@@ -85,11 +87,15 @@ class Derivation:
         """Start a section (plain text)."""
         self._blocks.append(_Text(escape_text(text) if isinstance(text, str) else _bad(text), True))
 
-    def paragraph(self, text: str, latex: bool = False) -> None:
-        """A paragraph of plain text (escaped) or, with ``latex=True``, of trusted LaTeX."""
+    def paragraph(self, text: str, latex: bool = False, plain: str | None = None) -> None:
+        """A paragraph of plain text (escaped) or, with ``latex=True``, of trusted LaTeX.
+
+        ``plain`` is what :meth:`to_text` shows instead (default: the text).
+        """
         if not isinstance(text, str):
             raise TypeError(f"a paragraph must be a string, not {type(text).__name__}")
-        self._blocks.append(_Text(text if latex else escape_text(text)))
+        self._blocks.append(_Text(text if latex else escape_text(text), False,
+                                  plain if plain is not None else (None if latex else text)))
 
     def equation(self, lhs: str, rhs, note: str | None = None) -> None:
         r"""Add the numbered equation ``lhs = rhs``.
@@ -150,8 +156,8 @@ class Derivation:
             a = plain.doprint(arg)
             body = f"{fn}({a})" if isinstance(arg, sp.Add) else f"{fn}{a}"
             rows.append(f"  {letter}_{{{idx}}} &= {body}")
-        return ["\\paragraph{Notation.} Sines and cosines of joint angles and their sums are abbreviated:",
-                "\\begin{align*}", " \\\\\n".join(rows), "\\end{align*}"]
+        return ["\\paragraph{Notation.} Sines and cosines of joint angles and their sums are abbreviated: "
+                + ", ".join("$" + r.strip().replace("&", "") + "$" for r in rows) + ".", ""]
 
     def to_latex(self) -> str:
         """A complete, standalone LaTeX document (compiles with ``pdflatex``)."""
@@ -195,12 +201,12 @@ class Derivation:
                 if b.heading:
                     out += ["", _unescape(b.text), "-" * len(_unescape(b.text))]
                 else:
-                    out.append(_unescape(b.text))
+                    out.append(b.plain if b.plain is not None else b.text)
                 continue
             for e in b.equations:
                 rhs = sp.sstr(list(e.rhs) if isinstance(e.rhs, sp.MatrixBase) and 1 in e.rhs.shape else
                               (e.rhs.tolist() if isinstance(e.rhs, sp.MatrixBase) else e.rhs))
-                line = f"{e.lhs} = {rhs}"
+                line = f"{plain_name(e.lhs)} = {rhs}"
                 if e.note:
                     line += f"   ({e.note})"
                 out.append(line)
@@ -211,6 +217,33 @@ class Derivation:
         rows = [f"{e.lhs} &= {printer.doprint(e.rhs)}" for b in self._blocks if isinstance(b, _Group)
                 for e in b.equations]
         return "$$\\begin{aligned}" + " \\\\ ".join(rows) + "\\end{aligned}$$"
+
+
+_PLAIN_RULES = [
+    (re.compile(r"\{\}\^\{([^{}]*)\}_\{([^{}]*)\}\[(\\?\w+)\](_\w)?"), r"^\1_\2 [\3]\4"),
+    (re.compile(r"\{\}\^\{([^{}]*)\}"), r"^\1 "),
+    (re.compile(r"\\mathbf\{(\w+)\}"), r"\1"),
+    (re.compile(r"\s*\\right"), ""),
+    (re.compile(r"\\left"), ""),
+    (re.compile(r"\\Leftrightarrow"), "<=>"),
+    (re.compile(r"\\([A-Za-z]+)"), r"\1"),
+    (re.compile(r"[{}]"), ""),
+]
+
+
+def plain_name(lhs: str) -> str:
+    r"""A plain-text rendering of a LaTeX name for the terminal.
+
+    Examples
+    --------
+    >>> from symkin.document import plain_name
+    >>> plain_name(r"{}^{3}\mathbf{V}_{3}"), plain_name(r"{}^{0}_{2}[\Omega]_R")
+    ('^3 V_3', '^0_2 [Omega]_R')
+    """
+    s = lhs
+    for pat, rep in _PLAIN_RULES:
+        s = pat.sub(rep, s)
+    return s
 
 
 def _bad(x):

@@ -152,7 +152,7 @@ class LinkVelocities(Sequence):
 _DEFAULT = _simplify
 
 
-def link_velocities(chain, simplify: Callable | None = _simplify) -> LinkVelocities:
+def link_velocities(chain, simplify: Callable | None = _simplify, progress: Callable | None = None) -> LinkVelocities:
     """Outward propagation of ``{}^iω_i`` and ``{}^iV_i`` for frames 0 … N.
 
     Parameters
@@ -163,6 +163,9 @@ def link_velocities(chain, simplify: Callable | None = _simplify) -> LinkVelocit
         joint rates (the lecture's printed form of ``{}^3V_3``); any callable
         taking an expression or matrix works (e.g. ``sympy.trigsimp``);
         ``None`` keeps the raw products.
+    progress : callable, optional
+        Called as ``progress(i, n)`` after frame i of n is done (the CLI
+        prints a progress line with it).
 
     Returns
     -------
@@ -204,4 +207,6 @@ def link_velocities(chain, simplify: Callable | None = _simplify) -> LinkVelocit
             w, v = simp(sp.ImmutableMatrix(w)), simp(sp.ImmutableMatrix(v))
         w, v = sp.ImmutableMatrix(w), sp.ImmutableMatrix(v)
         entries.append(FrameVelocity(i, w, v, i))
+        if progress is not None:
+            progress(i, chain.n_frames)
     return LinkVelocities(chain, entries, None, simplify)

@@ -32,7 +32,7 @@ from sympy.polys.rings import ring
 
 from .coords import Coordinate
 
-__all__ = ["trig_reduce", "trig_reduce_matrix", "simplify", "is_trig_zero", "trig_equal"]
+__all__ = ["trig_reduce", "trig_reduce_matrix", "simplify", "is_trig_zero", "trig_equal", "cse", "count_ops_cse"]
 
 
 def _trig_generators(expr: sp.Expr) -> tuple[list, int]:
@@ -385,3 +385,45 @@ def simplify(expr, group: str | None = "rates"):
     if isinstance(expr, sp.MatrixBase):
         return sp.ImmutableMatrix(expr.rows, expr.cols, [_simplify_scalar(e, group) for e in expr])
     return _simplify_scalar(expr, group)
+
+
+def cse(exprs, **kwargs):
+    """Common-subexpression elimination over results, shapes kept.
+
+    A thin wrapper over ``sympy.cse`` that accepts one expression, one
+    matrix or a list of them (never a nested list, on which SymPy's
+    lambdify silently skips CSE) and returns ``(replacements, reduced)``
+    with ``reduced`` in the same structure as the input.
+
+    Examples
+    --------
+    >>> from sympy import sin, cos, symbols, Matrix
+    >>> from symkin.simplify import cse
+    >>> x = symbols("x")
+    >>> reps, red = cse(Matrix([sin(x)*cos(x), 2*sin(x)*cos(x)]))
+    >>> len(reps), red.shape
+    (1, (2, 1))
+    """
+    single = not isinstance(exprs, (list, tuple))
+    items = [exprs] if single else list(exprs)
+    items = [sp.ImmutableMatrix(e) if isinstance(e, sp.MatrixBase) else sp.sympify(e) for e in items]
+    reps, reduced = sp.cse(items, **kwargs)
+    return reps, reduced[0] if single else reduced
+
+
+def count_ops_cse(exprs) -> int:
+    """Arithmetic operations after CSE: the cost of evaluating ``exprs``.
+
+    Examples
+    --------
+    >>> from sympy import sin, symbols
+    >>> from symkin.simplify import count_ops_cse
+    >>> x = symbols("x")
+    >>> count_ops_cse([sin(x) + 1, 2*(sin(x) + 1)])  # x0 = sin(x); x0 + 1; 2*x0 + 2
+    4
+    """
+    reps, reduced = cse(exprs if isinstance(exprs, (list, tuple)) else [exprs])
+    total = sum(sp.count_ops(r) for _, r in reps)
+    for e in reduced:
+        total += sum(sp.count_ops(x) for x in e) if isinstance(e, sp.MatrixBase) else sp.count_ops(e)
+    return int(total)
