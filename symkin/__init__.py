@@ -52,6 +52,8 @@ from . import robots
 from .latex import LectureLatexPrinter, latex
 from .latex import quantity as latex_quantity
 from .document import Derivation
+from .jacobian import AnalyticalJacobian, Jacobian, analytical_jacobian, jacobian, singularities
+from .statics import condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid
 from .singular import Singularity, singular_conditions
 
 __version__ = "0.1.0"
@@ -66,6 +68,8 @@ __all__ = [
     "SerialChain", "Link", "Revolute", "Prismatic", "Fixed",
     "FrameVelocity", "LinkVelocities", "link_velocities", "robots",
     "LectureLatexPrinter", "latex", "latex_quantity", "Derivation",
+    "Jacobian", "AnalyticalJacobian", "jacobian", "analytical_jacobian", "singularities",
+    "joint_forces", "manipulability", "condition_number", "velocity_ellipsoid", "force_ellipsoid", "null_wrench",
     "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",
     "UnknownSequenceError", "AxisError", "DHError", "FrameIndexError",
 ]

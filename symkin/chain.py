@@ -538,5 +538,56 @@ class SerialChain:
             self.__dict__["_velocities"] = cached
         return cached
 
+    # -- Jacobians and statics (symkin.jacobian, symkin.statics) -----------
+    def jacobian(self, frame: int = 0, point=None, link: int | None = None):
+        """Geometric Jacobian ``[V; ω] = J q̇``; see :func:`symkin.jacobian.jacobian`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_3r
+        >>> planar_3r().jacobian().det()
+        l_1*l_2*sin(theta_2)
+        """
+        from .jacobian import jacobian
+
+        key = (frame, None if point is None else _vector3(point, "point"), link)
+        cache = self.__dict__.setdefault("_jacobians", {})
+        if self.simplify is not _simplify:
+            return jacobian(self, frame, point, link, simplify=self.simplify)
+        if key not in cache:
+            cache[key] = jacobian(self, frame, point, link)
+        return cache[key]
+
+    def analytical_jacobian(self, euler: str = "ZYX", frame: int = 0, intrinsic: bool = True, angles=None):
+        """Analytical Jacobian; see :func:`symkin.jacobian.analytical_jacobian`."""
+        from .jacobian import analytical_jacobian
+
+        return analytical_jacobian(self, euler, frame, intrinsic, angles)
+
+    def singularities(self, rows=None):
+        """Singular set of the chain's Jacobian; see :func:`symkin.jacobian.singularities`.
+
+        Examples
+        --------
+        >>> from symkin.robots import scara
+        >>> [str(s) for s in scara().singularities()]
+        ['sin(theta_2) = 0  (theta_2 = 0, pi)']
+        """
+        from .jacobian import singularities
+
+        return singularities(self, rows)
+
+    def point_velocity(self, link: int, point=None, frame: int = 0):
+        """``[V; ω]`` of a point fixed in ``link``; see :func:`symkin.jacobian.point_velocity`."""
+        from .jacobian import point_velocity
+
+        return point_velocity(self, link, point, frame)
+
+    def joint_forces(self, force, moment, frame: int | None = None, method: str = "jacobian"):
+        """Joint torques/forces for a tip wrench; see :func:`symkin.statics.joint_forces`."""
+        from .statics import joint_forces
+
+        return joint_forces(self, force, moment, frame, method)
+
     def __repr__(self) -> str:
         return f"SerialChain({self.name!r}, {''.join(k if k != 'fixed' else 'F' for k in self.kinds)}, dof={self.dof})"

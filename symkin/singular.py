@@ -96,8 +96,8 @@ def singular_conditions(det, angles=None) -> tuple[Singularity, ...]:
     out = []
     for f, m in factors:
         f = _canonical_factor(f)
-        if not f.free_symbols:
-            continue
+        if not f.free_symbols or f.is_positive or f.is_negative:
+            continue  # constants and factors that cannot vanish (positive link lengths)
         vars_ = tuple(sorted(f.free_symbols, key=sp.default_sort_key))
         values = None
         if len(vars_) == 1 and vars_[0] in angles:
