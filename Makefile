@@ -14,6 +14,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
+	$(BIN)/symkin derive
 	$(BIN)/symkin demo
 
 test: $(STAMP)
