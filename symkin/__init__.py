@@ -52,6 +52,7 @@ from . import robots
 from .latex import LectureLatexPrinter, latex
 from .latex import quantity as latex_quantity
 from .document import Derivation
+from .numeric import NumericFunction, lambdify
 from .jacobian import AnalyticalJacobian, Jacobian, analytical_jacobian, jacobian, singularities
 from .statics import condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid
 from .singular import Singularity, singular_conditions
@@ -67,7 +68,7 @@ __all__ = [
     "trig_reduce", "simplify", "trig_equal", "cse", "count_ops_cse", "Singularity", "singular_conditions",
     "SerialChain", "Link", "Revolute", "Prismatic", "Fixed",
     "FrameVelocity", "LinkVelocities", "link_velocities", "robots",
-    "LectureLatexPrinter", "latex", "latex_quantity", "Derivation",
+    "LectureLatexPrinter", "latex", "latex_quantity", "Derivation", "lambdify", "NumericFunction",
     "Jacobian", "AnalyticalJacobian", "jacobian", "analytical_jacobian", "singularities",
     "joint_forces", "manipulability", "condition_number", "velocity_ellipsoid", "force_ellipsoid", "null_wrench",
     "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",

@@ -107,11 +107,23 @@ class Jacobian:
         """Factored determinant (of the non-zero rows, or of ``rows``)."""
         return _determinant(self.matrix, rows)[0]
 
-    def lambdify(self, backend: str = "numpy", params=None, **kwargs):
-        """A fast numeric function ``f(q) -> J``; see :func:`symkin.lambdify`."""
+    def lambdify(self, backend: str = "numpy", params=None):
+        """A fast numeric function ``f(q) -> J``; see :func:`symkin.lambdify`.
+
+        ``params`` defaults to the chain's published parameter values.
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> f = robots.puma560().jacobian().lambdify()
+        >>> f([0, 0, 0, 0, 0, 0]).shape
+        (6, 6)
+        """
         from .numeric import lambdify
 
-        return lambdify([self.coordinates], self.matrix, backend=backend, params=params, **kwargs)
+        if params is None and self.chain is not None:
+            params = self.chain.parameters
+        return lambdify([self.coordinates], self.matrix, backend=backend, params=params)
 
     def _latex_name(self) -> str:
         return "{}^{%s}[J]" % self.frame

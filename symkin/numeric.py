@@ -1,0 +1,500 @@
+"""Fast numeric functions from symbolic results: CSE, broadcasting, a compiled backend.
+
+``symkin.lambdify(args, expr)`` returns a callable that evaluates a scalar,
+vector or matrix expression
+
+* with common subexpressions eliminated (always; on a *flat* list of
+  entries, since ``sympy.lambdify(..., cse=True)`` silently skips CSE for
+  nested lists);
+* on batches, batch first: inputs of common (broadcast) shape ``S`` give an
+  output of shape ``S + expr.shape``; constant entries broadcast too (plain
+  ``sympy.lambdify`` builds a ragged object array there);
+* into a preallocated array with ``out=``.
+
+An argument that is a sequence of k symbols (``chain.coordinates``) takes an
+array whose last axis has length k; a scalar symbol takes an array of any
+shape. Backends:
+
+``"numpy"``
+    SymPy's NumPy printer for batches and its ``math`` printer for a single
+    configuration (no array temporaries: the fast path for one call).
+``"c"``
+    A small CPython extension generated with SymPy's C printer and compiled
+    with the system C compiler (``cc``): a tight loop over the batch,
+    vectorised sines and cosines (glibc's libmvec) and OpenMP threads for
+    large batches. Optional: it needs a C compiler and Python headers at
+    run time, nothing else (no numba/LLVM download); compiled modules are
+    cached by content hash. :func:`c_available` says whether it works here.
+
+Examples
+--------
+>>> import numpy as np, symkin
+>>> from symkin import robots
+>>> arm = robots.planar_3r(numeric=True)
+>>> f = symkin.lambdify([arm.coordinates], arm.jacobian().matrix)
+>>> f(np.zeros((4, 3))).shape
+(4, 6, 3)
+>>> float(np.linalg.det(f([0.1, 0.5, 0.2])[[0, 1, 5]]))  # l1 l2 sin(θ2)
+0.383540...
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import importlib.machinery
+import importlib.util
+import os
+import shutil
+import subprocess
+import sys
+import sysconfig
+import tempfile
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+from .errors import ShapeError, SymkinError
+
+__all__ = ["lambdify", "NumericFunction", "c_available", "CompileError"]
+
+
+class CompileError(SymkinError, RuntimeError):
+    """The C backend could not compile the generated code."""
+
+
+# ---------------------------------------------------------------------------
+# Preparing the expression
+# ---------------------------------------------------------------------------
+
+def _flatten_args(args):
+    """``[q_seq, t]`` -> ([symbols...], [(name, k or None), ...])."""
+    if isinstance(args, (sp.Symbol,)) or (isinstance(args, sp.MatrixBase)):
+        args = [args]
+    if not isinstance(args, (list, tuple)):
+        raise TypeError(f"args must be a symbol or a sequence of symbols / symbol sequences, got {type(args).__name__}")
+    flat, spec = [], []
+    for a in args:
+        if isinstance(a, sp.Symbol):
+            flat.append(a)
+            spec.append((str(a), None))
+        elif isinstance(a, (list, tuple, sp.MatrixBase)):
+            syms = list(a)
+            if not syms or not all(isinstance(s, sp.Symbol) for s in syms):
+                raise TypeError(f"argument {a!r} must be a symbol or a non-empty sequence of symbols")
+            flat.extend(syms)
+            spec.append((",".join(map(str, syms)), len(syms)))
+        else:
+            raise TypeError(f"argument {a!r} is not a symbol or a sequence of symbols")
+    if len(set(flat)) != len(flat):
+        dup = [s for s in flat if flat.count(s) > 1][0]
+        raise ValueError(f"symbol {dup} appears twice in args")
+    return flat, spec
+
+
+def _substitute(expr, params):
+    if not params:
+        return expr
+    if not isinstance(params, Mapping):
+        raise TypeError("params must be a mapping {symbol or name: value}")
+    by_name = {s.name: s for s in expr.free_symbols}
+    rep = {}
+    for k, v in params.items():
+        key = by_name.get(k) if isinstance(k, str) else k
+        if key is None:
+            continue
+        try:
+            rep[key] = sp.sympify(v, strict=True)
+        except (sp.SympifyError, TypeError):
+            raise TypeError(f"parameter {k} = {v!r} is not a number") from None
+    return expr.xreplace(rep)
+
+
+def _prepare(args, expr, params):
+    flat, spec = _flatten_args(args)
+    if isinstance(expr, sp.MatrixBase):
+        expr = sp.ImmutableMatrix(expr)
+        shape = expr.shape
+        if 1 in shape and not isinstance(expr, sp.MatrixBase):
+            shape = (max(shape),)
+    elif isinstance(expr, (list, tuple)):
+        expr = sp.ImmutableMatrix(expr)
+        shape = (len(expr),) if expr.cols == 1 else expr.shape
+    else:
+        expr = sp.sympify(expr)
+        shape = ()
+    expr = _substitute(expr, params)
+    free = expr.free_symbols - set(flat)
+    if free:
+        names = ", ".join(sorted(map(str, free)))
+        raise ValueError(f"free symbols left after params: {names}; add them to args or give values in params")
+    entries = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
+    return flat, spec, entries, shape
+
+
+# ---------------------------------------------------------------------------
+# The callable
+# ---------------------------------------------------------------------------
+
+class NumericFunction:
+    """A compiled numeric function ``f(*args, out=None)``.
+
+    Attributes
+    ----------
+    shape : tuple
+        Shape of one result.
+    n_inputs : int
+        Number of scalar inputs per configuration.
+    backend : str
+    ops : int
+        Arithmetic operations of the generated code (after CSE).
+    source : str
+        The generated code (Python for numpy, C for c).
+    """
+
+    def __init__(self, flat, spec, entries, shape, backend):
+        self.symbols = tuple(flat)
+        self.spec = tuple(spec)
+        self.shape = tuple(shape)
+        self.n_inputs = len(flat)
+        self._one_seq = len(spec) == 1 and spec[0][1] is not None
+        self._last = (len(flat),)
+        self.n_outputs = len(entries)
+        self.backend = backend
+        self.entries = tuple(entries)
+        reps, reduced = sp.cse(entries)
+        self.cse = (reps, reduced)
+        self.ops = int(sum(sp.count_ops(r) for _, r in reps) + sum(sp.count_ops(e) for e in reduced))
+        dummies = [sp.Dummy(f"x{i}") for i in range(len(flat))]
+        self._dummies = dummies
+        if backend == "numpy":
+            self._single = sp.lambdify([dummies], [e.xreplace(dict(zip(flat, dummies))) for e in entries],
+                                       modules="math", cse=True)
+            self._batch = sp.lambdify(dummies, [e.xreplace(dict(zip(flat, dummies))) for e in entries],
+                                      modules="numpy", cse=True)
+            self._const = [i for i, e in enumerate(entries) if not e.free_symbols]
+            self.source = _python_source(self)
+        elif backend == "c":
+            self._module, self.source = _build_c(self)
+            self._kernel = self._module.eval
+        else:
+            raise ValueError(f"unknown backend {backend!r}; expected 'numpy' or 'c'")
+
+    # -- argument handling ---------------------------------------------------
+    def _pack(self, values):
+        if len(values) != len(self.spec):
+            names = ", ".join(n for n, _ in self.spec)
+            raise TypeError(f"expected {len(self.spec)} argument(s) ({names}), got {len(values)}")
+        if len(values) == 1 and self.spec[0][1] is not None:
+            x = _as_real_array(values[0], self.spec[0][0])
+            if x.shape[-1:] != (self.spec[0][1],):
+                raise ShapeError(
+                    f"argument {self.spec[0][0]!r} needs a last axis of length {self.spec[0][1]}, got shape {x.shape}")
+            return x
+        pieces = []
+        for (name, k), v in zip(self.spec, values):
+            a = _as_real_array(v, name)
+            if k is None:
+                a = a[..., None]
+            elif a.shape[-1:] != (k,):
+                raise ShapeError(f"argument {name!r} needs a last axis of length {k}, got shape {a.shape}")
+            pieces.append(a)
+        try:
+            S = np.broadcast_shapes(*[p.shape[:-1] for p in pieces])
+        except ValueError:
+            shapes = ", ".join(f"{n}: {p.shape[:-1]}" for (n, _), p in zip(self.spec, pieces))
+            raise ShapeError(f"argument shapes do not broadcast ({shapes})") from None
+        return np.concatenate([np.broadcast_to(p, S + p.shape[-1:]) for p in pieces], axis=-1)
+
+    def _check_out(self, out, S):
+        want = S + self.shape
+        if not isinstance(out, np.ndarray) or out.dtype != np.float64 or out.shape != want:
+            got = f"{out.dtype} array of shape {out.shape}" if isinstance(out, np.ndarray) else type(out).__name__
+            raise ShapeError(f"out must be a float64 array of shape {want}, got {got}")
+        return out
+
+    def __call__(self, *values, out=None):
+        x = values[0] if len(values) == 1 else None
+        if (x.__class__ is np.ndarray and x.dtype == np.float64 and self._one_seq
+                and x.shape[-1:] == self._last and x.flags.c_contiguous):
+            S = x.shape[:-1]  # fast path: one float64 array, already packed
+        else:
+            x = self._pack(values)
+            S = x.shape[:-1]
+        if out is not None:
+            self._check_out(out, S)
+            if not out.flags.c_contiguous:
+                raise ShapeError("out must be C-contiguous")
+        if self.backend == "c":
+            x = np.ascontiguousarray(x, dtype=np.float64)
+            if out is None:
+                out = np.empty(S + self.shape)
+            self._kernel(x, out)
+            return out
+        if not S:  # one configuration: plain floats, no array temporaries
+            res = np.array(self._single(x.tolist()), dtype=float).reshape(self.shape)
+            if out is None:
+                return res
+            out[...] = res
+            return out
+        if out is None:
+            out = np.empty(S + self.shape)
+        flat = out.reshape(S + (self.n_outputs,))  # a view: out is C-contiguous
+        for k, c in enumerate(self._batch(*np.moveaxis(x, -1, 0))):
+            flat[..., k] = c  # constants (0, 1) broadcast here
+        return out
+
+    def __repr__(self):
+        ins = ", ".join(n for n, _ in self.spec)
+        return f"<NumericFunction ({ins}) -> {self.shape}, backend={self.backend}, {self.ops} ops>"
+
+
+def _as_real_array(v, name):
+    try:
+        a = np.asarray(v)
+    except Exception as exc:  # noqa: BLE001 - report what numpy said
+        raise TypeError(f"argument {name!r} could not be read as an array: {exc}") from None
+    if a.dtype.kind not in "biuf":
+        raise TypeError(f"argument {name!r} must be real numbers, got dtype {a.dtype}")
+    return a.astype(np.float64, copy=False)
+
+
+def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) -> NumericFunction:
+    """Turn a symbolic result into a fast, broadcasting numeric function.
+
+    Parameters
+    ----------
+    args : symbol, sequence of symbols, or sequence of those
+        As in ``sympy.lambdify``; a sequence (e.g. ``chain.coordinates``)
+        becomes one array argument whose last axis holds its symbols.
+    expr : expression, Matrix, or list
+    backend : {"numpy", "c"}
+    params : mapping, optional
+        Values for parameters (link lengths), substituted before code
+        generation; keys are symbols or their names.
+
+    Returns
+    -------
+    NumericFunction
+        ``f(*values, out=None)``; inputs of broadcast shape ``S`` give
+        ``S + shape``.
+
+    Raises
+    ------
+    ValueError
+        If a free symbol is left that is neither an argument nor a parameter.
+    TypeError, ShapeError
+        At call time, for a wrong number of arguments, non-numeric data or
+        shapes that do not broadcast.
+
+    Examples
+    --------
+    >>> import numpy as np, sympy as sp, symkin
+    >>> x, = symkin.coordinates("x")
+    >>> l = sp.Symbol("l")
+    >>> f = symkin.lambdify([x], sp.Matrix([[l*sp.cos(x), 0], [0, 1]]), params={"l": 2})
+    >>> f(np.array([0.0, np.pi])).round(12).tolist()
+    [[[2.0, 0.0], [0.0, 1.0]], [[-2.0, 0.0], [0.0, 1.0]]]
+    """
+    flat, spec, entries, shape = _prepare(args, expr, params)
+    return NumericFunction(flat, spec, entries, shape, backend)
+
+
+# ---------------------------------------------------------------------------
+# Code
+# ---------------------------------------------------------------------------
+
+def _python_source(fn) -> str:
+    from sympy.printing.pycode import pycode
+
+    reps, reduced = fn.cse
+    sub = dict(zip(fn.symbols, fn._dummies))
+    lines = [f"def f({', '.join(str(d) for d in fn._dummies)}):"]
+    for s, e in reps:
+        lines.append(f"    {s} = {pycode(e.xreplace(sub))}")
+    lines.append(f"    return [{', '.join(pycode(e.xreplace(sub)) for e in reduced)}]")
+    return "\n".join(lines)
+
+
+class _KernelPrinter(C99CodePrinter):
+    """C99 printer for kernels: inputs and outputs as array elements."""
+
+
+def c_kernel_body(symbols, entries, in_name="in", out_name="out", indent="    "):
+    """C statements computing ``out[k]`` from ``in[i]`` with CSE (SymPy's C printer).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin.numeric import c_kernel_body
+    >>> x = sp.Symbol("x")
+    >>> print(c_kernel_body([x], [sp.sin(x)**2, 2*sp.sin(x)]))
+        const double x0 = sin(in[0]);
+        out[0] = pow(x0, 2);
+        out[1] = 2*x0;
+    """
+    ins = [sp.Symbol(f"{in_name}[{i}]") for i in range(len(symbols))]
+    sub = dict(zip(symbols, ins))
+    reps, reduced = sp.cse([sp.sympify(e).xreplace(sub) for e in entries])
+    p = _KernelPrinter()
+    lines = []
+    for s, e in reps:
+        lines.append(f"{indent}const double {s} = {p.doprint(e)};")
+    for k, e in enumerate(reduced):
+        lines.append(f"{indent}{out_name}[{k}] = {p.doprint(sp.Float(e) if e.is_number else e)};")
+    return "\n".join(lines)
+
+
+def c_block_body(symbols, entries, block: int, n_in: int, n_out: int, indent="    "):
+    """C statements for a block of ``block`` configurations, one loop per statement.
+
+    Each CSE statement becomes ``for (j...) x0[j] = ...;`` over the block, a
+    loop GCC vectorises (with glibc's vector sin/cos); inputs are read as
+    ``in[j*n_in + i]`` and outputs written as ``out[j*n_out + k]``.
+    """
+    ins = [sp.Symbol(f"in[j*{n_in} + {i}]") for i in range(len(symbols))]
+    sub = dict(zip(symbols, ins))
+    reps, reduced = sp.cse([sp.sympify(e).xreplace(sub) for e in entries])
+    vec = {s: sp.Symbol(f"{s}[j]") for s, _ in reps}
+    p = _KernelPrinter()
+    lines = []
+    for s, _ in reps:
+        lines.append(f"{indent}double {s}[{block}];")
+    loop = f"{indent}for (int j = 0; j < {block}; j++) "
+    for s, e in reps:
+        lines.append(f"{loop}{s}[j] = {p.doprint(e.xreplace(vec))};")
+    for k, e in enumerate(reduced):
+        e = sp.Float(e) if e.is_number else e.xreplace(vec)
+        lines.append(f"{loop}out[j*{n_out} + {k}] = {p.doprint(e)};")
+    return "\n".join(lines)
+
+
+_EXT_TEMPLATE = r"""
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+#include <stddef.h>
+
+#define N_IN {n_in}
+#define N_OUT {n_out}
+
+#define BLOCK {block}
+
+static inline void kernel(const double *restrict in, double *restrict out) {{
+{body}
+}}
+
+static void kernel_block(const double *restrict in, double *restrict out) {{
+{block_body}
+}}
+
+static void run(const double *x, double *y, Py_ssize_t n) {{
+    Py_ssize_t nb = n / BLOCK;
+    #pragma omp parallel for schedule(static) if (n > 8192)
+    for (Py_ssize_t b = 0; b < nb; b++) kernel_block(x + b * BLOCK * N_IN, y + b * BLOCK * N_OUT);
+    for (Py_ssize_t i = nb * BLOCK; i < n; i++) kernel(x + i * N_IN, y + i * N_OUT);
+}}
+
+static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {{
+    if (nargs != 2) {{ PyErr_SetString(PyExc_TypeError, "eval(x, out)"); return NULL; }}
+    Py_buffer bx, by;
+    if (PyObject_GetBuffer(args[0], &bx, PyBUF_C_CONTIGUOUS) < 0) return NULL;
+    if (PyObject_GetBuffer(args[1], &by, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE) < 0) {{ PyBuffer_Release(&bx); return NULL; }}
+    Py_ssize_t n = bx.len / (Py_ssize_t)(sizeof(double) * N_IN);
+    if (bx.len != n * (Py_ssize_t)(sizeof(double) * N_IN) || by.len != n * (Py_ssize_t)(sizeof(double) * N_OUT)) {{
+        PyBuffer_Release(&bx); PyBuffer_Release(&by);
+        PyErr_SetString(PyExc_ValueError, "input and output sizes do not match");
+        return NULL;
+    }}
+    const double *x = (const double *)bx.buf;
+    double *y = (double *)by.buf;
+    if (n < BLOCK) {{
+        for (Py_ssize_t i = 0; i < n; i++) kernel(x + i * N_IN, y + i * N_OUT);
+    }} else {{
+        Py_BEGIN_ALLOW_THREADS
+        run(x, y, n);
+        Py_END_ALLOW_THREADS
+    }}
+    PyBuffer_Release(&bx); PyBuffer_Release(&by);
+    Py_RETURN_NONE;
+}}
+
+static PyMethodDef methods[] = {{
+    {{"eval", (PyCFunction)(void (*)(void))eval, METH_FASTCALL, "eval(x, out): evaluate a batch"}},
+    {{NULL, NULL, 0, NULL}}
+}};
+
+static struct PyModuleDef module = {{PyModuleDef_HEAD_INIT, "{modname}", NULL, -1, methods}};
+
+PyMODINIT_FUNC PyInit_{modname}(void) {{ return PyModule_Create(&module); }}
+"""
+
+#: Flags for the C backend. -ffast-math lets GCC call glibc's vectorised
+#: sin/cos (libmvec); kernels have no comparisons, so NaN still propagates.
+C_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-fPIC", "-shared", "-march=native")
+#: Configurations per vectorised block in the C backend.
+C_BLOCK = 16
+
+
+def _compiler():
+    for cc in (os.environ.get("CC"), "cc", "gcc", "clang"):
+        if cc and shutil.which(cc):
+            return shutil.which(cc)
+    return None
+
+
+def _cache_dir():
+    d = os.environ.get("SYMKIN_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "symkin")
+    os.makedirs(d, exist_ok=True)
+    return d
+
+
+def _build_c(fn):
+    cc = _compiler()
+    if cc is None:
+        raise CompileError("the C backend needs a C compiler (cc, gcc or clang) on PATH; use backend='numpy'")
+    body = c_kernel_body(fn.symbols, fn.entries)
+    block_body = c_block_body(fn.symbols, fn.entries, C_BLOCK, fn.n_inputs, fn.n_outputs)
+    digest = hashlib.sha256((body + block_body + " ".join(C_FLAGS) + sys.version).encode()).hexdigest()[:16]
+    modname = f"_symkin_{digest}"
+    source = _EXT_TEMPLATE.format(n_in=fn.n_inputs, n_out=fn.n_outputs, body=body, block_body=block_body,
+                                  block=C_BLOCK, modname=modname)
+    path = os.path.join(_cache_dir(), modname + sysconfig.get_config_var("EXT_SUFFIX"))
+    if not os.path.exists(path):
+        include = sysconfig.get_paths()["include"]
+        with tempfile.TemporaryDirectory() as tmp:
+            src = os.path.join(tmp, modname + ".c")
+            with open(src, "w") as fh:
+                fh.write(source)
+            tmp_out = os.path.join(tmp, os.path.basename(path))
+            cmd = [cc, *C_FLAGS, f"-I{include}", src, "-o", tmp_out, "-lm"]
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            if p.returncode != 0:
+                raise CompileError(f"C compilation failed ({' '.join(cmd[:2])} ...): {p.stderr.strip()[:2000]}")
+            shutil.move(tmp_out, path)
+    loader = importlib.machinery.ExtensionFileLoader(modname, path)
+    spec = importlib.util.spec_from_file_location(modname, path, loader=loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module, source
+
+
+@functools.lru_cache(maxsize=None)
+def c_available() -> bool:
+    """Whether the C backend can compile and load here (cached).
+
+    Examples
+    --------
+    >>> from symkin.numeric import c_available
+    >>> isinstance(c_available(), bool)
+    True
+    """
+    try:
+        x = sp.Symbol("x")
+        f = lambdify([x], sp.cos(x), backend="c")
+        return bool(abs(f(0.0) - 1.0) < 1e-15)
+    except (CompileError, OSError, ImportError):
+        return False
