@@ -24,7 +24,7 @@ from .latex import LectureLatexPrinter, quantity
 __all__ = ["robot_derivation", "euler_derivation", "dh_table_latex", "dh_table_text", "WHAT"]
 
 #: What ``robot_derivation`` can derive.
-WHAT = ("velocities", "fk")
+WHAT = ("velocities", "jacobian", "singularities", "statics", "fk")
 
 
 def dh_table_latex(chain) -> str:
@@ -92,12 +92,16 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     Parameters
     ----------
     chain : SerialChain
-    what : {"velocities", "fk"}
+    what : {"velocities", "jacobian", "singularities", "statics", "fk"}
         ``"velocities"``: link-by-link ``{}^iω_i``, ``{}^i\mathbf{V}_i``
         (eqs. 13–16) and the last frame's velocities in {0} (or in
-        ``frame``); ``"fk"``: each step ``{}^{i-1}_iT`` and ``{}^0_NT``.
+        ``frame``); ``"jacobian"``: ``{}^jJ`` (j = ``frame``, default 0) and
+        the most compact one; ``"singularities"``: factored ``det J`` and
+        its conditions; ``"statics"``: joint torques for a symbolic tip
+        wrench by ``Jᵀ F`` and by inward propagation; ``"fk"``: each step
+        ``{}^{i-1}_iT`` and ``{}^0_NT``.
     frame : int, optional
-        Describe the last frame's velocities in this frame instead of {0}.
+        The frame of description (velocities, Jacobian, wrench).
     progress : callable, optional
         ``progress(i, n)`` during the propagation.
 
@@ -107,7 +111,9 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     """
     if what not in WHAT:
         raise ValueError(f"--what must be one of {', '.join(WHAT)} here, not {what!r}")
-    doc = Derivation(f"{chain.name}: {'link velocities' if what == 'velocities' else 'forward kinematics'}")
+    titles = {"velocities": "link velocities", "fk": "forward kinematics", "jacobian": "Jacobian",
+              "singularities": "singularities", "statics": "statics"}
+    doc = Derivation(f"{chain.name}: {titles[what]}")
     doc.heading("Denavit-Hartenberg parameters")
     conv = chain.links[0].dh[0] if chain.links[0].dh else "general"
     pr = LectureLatexPrinter()
@@ -124,6 +130,10 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
         doc.heading("End-effector pose")
         doc.equation(quantity("T", _label(chain, N), 0), chain.transform(N))
         return doc
+    if what in ("jacobian", "singularities", "statics"):
+        chain.link_velocities(progress=progress)
+        _jacobian_sections(doc, chain, what, frame)
+        return doc
     vel = chain.link_velocities(progress=progress)
     doc.heading("Outward propagation, each link in its own frame (eqs. 13-16)")
     for e in vel[1:]:
@@ -139,6 +149,48 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
         doc.equation(quantity("omega", lab, _label(chain, j)), described.omega)
         doc.equation(quantity("V", lab, _label(chain, j)), described.v)
     return doc
+
+
+def _jacobian_sections(doc, chain, what, frame):
+    from .jacobian import compact_jacobian, determinant
+    from .simplify import count_ops_cse, trig_equal
+
+    N = chain.n_frames
+    j = 0 if frame is None else chain._check_index(frame)
+    if what == "jacobian":
+        J = chain.jacobian(frame=j)
+        doc.heading(f"Geometric Jacobian [V; omega] of frame {_label(chain, N)}, described in frame {_label(chain, j)}")
+        doc.equation("{}^{%s}[J]" % _label(chain, j), J.matrix, note=f"{count_ops_cse(J.matrix)} ops after CSE")
+        C = compact_jacobian(chain)
+        if C.frame != j:
+            doc.heading(f"The most compact description: frame {_label(chain, C.frame)}")
+            doc.equation("{}^{%s}[J]" % _label(chain, C.frame), C.matrix,
+                         note=f"{count_ops_cse(C.matrix)} ops after CSE")
+        return
+    if what == "singularities":
+        C = compact_jacobian(chain)
+        d, how = determinant(C)
+        doc.heading("Singularities in the velocity domain")
+        doc.paragraph(f"From the Jacobian described in frame {_label(chain, C.frame)}: {how}.")
+        if isinstance(d, tuple):
+            for k, m in enumerate(d, start=1):
+                doc.equation(r"\Delta_{%d}" % k, m)
+        else:
+            doc.equation(r"\det[J]", d)
+        for s in chain.singularities():
+            doc.equation(LectureLatexPrinter().doprint(s.factor), sp.S.Zero,
+                         note=None if s.values is None else f"{s.variables[0]} in {sp.sstr(s.values)}")
+        return
+    f = sp.Matrix(sp.symbols("f_x f_y f_z", real=True))
+    n = sp.Matrix(sp.symbols("n_x n_y n_z", real=True))
+    lab = _label(chain, j)
+    doc.heading(f"Joint torques and forces for a wrench [f; n] at the origin of frame {_label(chain, N)}, "
+                f"described in frame {lab}")
+    tj = chain.joint_forces(f, n, frame=j, method="jacobian")
+    tp = chain.joint_forces(f, n, frame=j, method="propagation")
+    doc.equation(r"\tau", tj, note="tau = J^T F")
+    same = trig_equal(tj, tp)
+    doc.equation(r"\tau", tp, note="inward propagation" + (" (equal)" if same else " (DIFFERS)"))
 
 
 def _label(chain, i: int) -> str:

@@ -80,8 +80,8 @@ def trig_reduce(expr) -> sp.Expr:
     gens, n_angles = _trig_generators(expr)
     if not gens:
         return sp.expand(expr)
-    for domain in (sp.QQ, sp.EX):
-        if domain is sp.QQ and expr.has(sp.Float):
+    for domain in (sp.QQ, sp.RR, sp.EX):
+        if (domain is sp.QQ and expr.has(sp.Float)) or (domain is sp.RR and not expr.has(sp.Float)):
             continue
         try:
             R, *G = ring(gens, domain)
@@ -168,8 +168,8 @@ def _poly_terms(expr: sp.Expr, reduce: bool = True) -> dict:
     if not gens:
         return {frozenset(): expr} if expr != 0 else {}
     f = None
-    for domain in (sp.QQ, sp.EX):
-        if domain is sp.QQ and expr.has(sp.Float):
+    for domain in (sp.QQ, sp.RR, sp.EX):
+        if (domain is sp.QQ and expr.has(sp.Float)) or (domain is sp.RR and not expr.has(sp.Float)):
             continue
         try:
             R, *G = ring(gens, domain)

@@ -1,9 +1,10 @@
 """Tier 3: forward kinematics and link velocities against Pinocchio.
 
 For each catalogue robot, a Pinocchio model is built independently from the
-same DH numbers: the (convention, α, a, d, θ) values of each row, read from
-``link.dh`` with the published parameters substituted, go through this
-file's own numpy DH→SE3 helper (not symkin's ``Link`` matrices):
+same DH numbers (``_pinocchio_models.build_model``): the (convention, α, a,
+d, θ) values of each row, read from ``link.dh`` with the published
+parameters substituted, go through that module's own numpy DH→SE3 helper
+(not symkin's ``Link`` matrices):
 
 * modified DH (Craig):  ``RotX(α_{i-1}) TransX(a_{i-1}) RotZ(θ_i) TransZ(d_i)``;
 * standard DH:          ``RotZ(θ_i) TransZ(d_i) TransX(a_i) RotX(α_i)``.
@@ -32,66 +33,11 @@ from symkin import robots
 from conftest import EXACT_TOL
 
 import pinocchio as pin  # test extra: a hard requirement, never skipped
+from _pinocchio_models import build_model
 
 ROBOTS = sorted(robots.CATALOGUE)
 REQUIRED = {"puma560", "ur5"}   # the brief's must-haves; the rest come for free
 N_SAMPLES = 50
-
-
-# ---------------------------------------------------------------------------
-# An independent DH -> SE3 helper (numpy only)
-# ---------------------------------------------------------------------------
-
-def _rot_x(t):
-    c, s = np.cos(t), np.sin(t)
-    return pin.SE3(np.array([[1, 0, 0], [0, c, -s], [0, s, c]]), np.zeros(3))
-
-
-def _rot_z(t):
-    c, s = np.cos(t), np.sin(t)
-    return pin.SE3(np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]), np.zeros(3))
-
-
-def _trans_x(a):
-    return pin.SE3(np.eye(3), np.array([a, 0.0, 0.0]))
-
-
-def _trans_z(d):
-    return pin.SE3(np.eye(3), np.array([0.0, 0.0, d]))
-
-
-def _dh_split(convention, alpha, a, d, theta, kind):
-    """``(C_pre, C_post)`` with step = C_pre · M(q) · C_post.
-
-    ``theta`` (R) or ``d`` (P) is the constant part only (the joint offset);
-    RotZ and TransZ commute, so the z motion can be pulled out of the
-    ``RotZ(θ) TransZ(d)`` pair on either side.
-    """
-    if convention == "modified":
-        head = _rot_x(alpha) * _trans_x(a)
-        if kind == "R":
-            return head, _rot_z(theta) * _trans_z(d)
-        if kind == "P":
-            return head * _rot_z(theta), _trans_z(d)
-        return head * _rot_z(theta) * _trans_z(d), None
-    tail = _trans_x(a) * _rot_x(alpha)
-    if kind == "R":
-        return pin.SE3.Identity(), _rot_z(theta) * _trans_z(d) * tail
-    if kind == "P":
-        return _rot_z(theta), _trans_z(d) * tail
-    return _rot_z(theta) * _trans_z(d) * tail, None
-
-
-def _dh_numbers(link):
-    """The row's (convention, α, a, d, θ) as floats, joint variable set to 0."""
-    convention, *vals = link.dh
-    q = link.joint.variable
-    if q is not None:
-        slot = {"R": 3, "P": 2}[link.kind]   # θ for R, d for P
-        assert sp.diff(vals[slot], q) == 1, f"expected variable + offset, got {vals[slot]}"
-        vals = [v.subs(q, 0) if j == slot else v for j, v in enumerate(vals)]
-    assert not any(sp.sympify(v).free_symbols for v in vals), f"unsubstituted DH value in {link.dh}"
-    return (convention, *(float(v) for v in vals))
 
 
 # ---------------------------------------------------------------------------
@@ -106,22 +52,7 @@ class _Pair:
         self.n = chain.n_frames
         self.kinds = [k for k in chain.kinds if k != "fixed"]
 
-        model = pin.Model()
-        parent, placement = 0, pin.SE3.Identity()   # pose of frame i-1 in the parent joint
-        self.frame_ids = []
-        for i, link in enumerate(chain.links, start=1):
-            assert link.dh is not None, f"{name} row {i} is not a DH row"
-            convention, alpha, a, d, theta = _dh_numbers(link)
-            pre, post = _dh_split(convention, alpha, a, d, theta, link.kind)
-            if link.kind == "fixed":
-                placement = placement * pre
-            else:
-                jm = pin.JointModelRZ() if link.kind == "R" else pin.JointModelPZ()
-                parent = model.addJoint(parent, jm, placement * pre, f"joint_{i}")
-                placement = post
-            fid = model.addFrame(pin.Frame(f"frame_{i}", parent, placement, pin.FrameType.OP_FRAME))
-            self.frame_ids.append(fid)
-        assert model.nq == model.nv == chain.dof
+        model, self.frame_ids = build_model(chain)
         self.model, self.data = model, model.createData()
 
         qs, qds = list(chain.coordinates), list(chain.rates)
