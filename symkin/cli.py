@@ -7,9 +7,9 @@ Sub-commands
     (eqs. 6 and 8) and print them as text and LaTeX.
 ``symkin robots``
     List the robot catalogue.
-``symkin derive [ROBOT] [--what velocities|fk] [--frame N] [--format text|latex] [-o FILE]``
-    Link-by-link velocities (default) or forward kinematics of a catalogue
-    robot; with no ROBOT, the lecture's planar 3R.
+``symkin derive [ROBOT] [--what velocities|jacobian|singularities|statics|fk] [--frame N] [--format text|latex|python|c] [-o FILE]``
+    Closed forms for a catalogue robot or a robot file (``.toml``,
+    ``.urdf``); with no ROBOT, the lecture's planar 3R.
 ``symkin derive euler SEQ [--frame space|body] [--extrinsic] [--format text|latex] [-o FILE]``
     ω = E (rates) for any of the twelve Euler sequences, with det E's
     singular set.
@@ -137,10 +137,7 @@ def _cmd_derive(args) -> int:
         return 0
     if args.sequence:
         raise _Usage(f"unexpected argument {args.sequence!r} after the robot name")
-    try:
-        chain = get(target)
-    except KeyError as exc:
-        raise _Usage(str(exc.args[0])) from None
+    chain = _robot(target)
     frame = None
     if args.frame is not None:
         try:
@@ -148,9 +145,79 @@ def _cmd_derive(args) -> int:
         except ValueError:
             raise _Usage(f"--frame for a robot is a frame number, not {args.frame!r}") from None
     show = args.progress or sys.stderr.isatty()
-    doc = robot_derivation(chain, args.what, frame, progress=_Progress(f"deriving {chain.name}", show))
+    progress = _Progress(f"deriving {chain.name}", show)
+    if args.format in ("python", "c"):
+        _emit_code(chain, args.what, frame, args.format, args.output, progress)
+        return 0
+    doc = robot_derivation(chain, args.what, frame, progress=progress)
     _emit(doc, args.format, args.output)
     return 0
+
+
+def _robot(target: str):
+    """A catalogue name, or a robot file (.toml, .urdf)."""
+    import os
+
+    from .robotfile import load
+    from .robots import CATALOGUE, get
+
+    if target.lower().replace("_", "-") in CATALOGUE:
+        return get(target)
+    if os.path.splitext(target)[1].lower() in (".toml", ".urdf", ".xml") or os.path.exists(target):
+        return load(target)
+    raise _Usage(f"unknown robot {target!r}: not a catalogue name ({', '.join(sorted(CATALOGUE))}) "
+                 "nor a .toml/.urdf file")
+
+
+def _emit_code(chain, what, frame, fmt, output, progress):
+    """Generated code for FK, the Jacobian or the last frame's twist."""
+    import re
+
+    import sympy as sp
+
+    from .codegen import c_code, python_code
+
+    N = chain.n_frames
+    j = 0 if frame is None else chain._check_index(frame)
+    base = re.sub(r"\W", "_", chain.name).strip("_") or "robot"
+    if what == "fk":
+        name, args, expr = f"{base}_fk", [chain.coordinates], chain.transform(N, j)
+    elif what == "jacobian":
+        chain.link_velocities(progress=progress)
+        name, args, expr = f"{base}_jacobian", [chain.coordinates], chain.jacobian(frame=j).matrix
+    elif what == "velocities":
+        vel = chain.link_velocities(progress=progress)
+        e = vel[N] if j == N else vel.in_frame(j)[N]
+        name, args, expr = f"{base}_twist", [chain.coordinates, chain.rates], e.twist
+    else:
+        raise _Usage(f"--format {fmt} writes code for --what fk, jacobian or velocities, not {what}")
+    params = chain.parameters
+    if fmt == "python":
+        text = python_code(name, args, expr, params)
+        _write_or_print(text, output)
+        return
+    c, h = c_code(name, args, expr, params)
+    if output:
+        import os
+        stem = os.path.splitext(output)[0]
+        h_name = os.path.basename(stem) + ".h"
+        c = c.replace(f'#include "{name}.h"', f'#include "{h_name}"')
+        _write_or_print(c, stem + ".c")
+        _write_or_print(h, stem + ".h")
+    else:
+        sys.stdout.write(f"/* ---- {name}.h ---- */\n{h}\n/* ---- {name}.c ---- */\n{c}")
+
+
+def _write_or_print(text, output):
+    if not output:
+        sys.stdout.write(text)
+        return
+    try:
+        with open(output, "w", encoding="utf-8") as fh:
+            fh.write(text)
+    except OSError as exc:
+        raise OSError(f"cannot write {output!r}: {exc.strerror or exc}") from None
+    sys.stderr.write(f"symkin: wrote {output}\n")
 
 
 def _cmd_robots(args) -> int:
@@ -189,13 +256,16 @@ def _parser() -> argparse.ArgumentParser:
         description="symkin derive [ROBOT] ...: a catalogue robot (default planar-3r); "
                     "symkin derive euler SEQ: angular velocity of Euler angles.",
     )
-    der.add_argument("target", nargs="?", metavar="ROBOT", help="catalogue name (symkin robots) or 'euler'")
+    der.add_argument("target", nargs="?", metavar="ROBOT",
+                     help="catalogue name (symkin robots), a robot file (.toml, .urdf), or 'euler'")
     der.add_argument("sequence", nargs="?", metavar="SEQ", help="Euler sequence, after 'euler' (e.g. ZYZ)")
-    der.add_argument("--what", choices=("velocities", "fk"), default="velocities")
+    der.add_argument("--what", choices=("velocities", "jacobian", "singularities", "statics", "fk"),
+                     default="velocities")
     der.add_argument("--frame", help="robot: frame number to describe the last frame's velocity in; "
                                      "euler: space or body")
     der.add_argument("--extrinsic", action="store_true", help="Euler angles about fixed axes")
-    der.add_argument("--format", choices=("text", "latex"), default="text")
+    der.add_argument("--format", choices=("text", "latex", "python", "c"), default="text",
+                     help="text or LaTeX document; python or c: generated code (fk, jacobian, velocities)")
     der.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of standard output")
     der.add_argument("--progress", action="store_true", help="show progress even when stderr is not a terminal")
     der.set_defaults(func=_cmd_derive)

@@ -178,7 +178,7 @@ def _jacobian_sections(doc, chain, what, frame):
         else:
             doc.equation(r"\det[J]", d)
         for s in chain.singularities():
-            doc.equation(LectureLatexPrinter().doprint(s.factor), sp.S.Zero,
+            doc.equation(LectureLatexPrinter().doprint(s.factor), sp.S.Zero, plain=sp.sstr(s.factor),
                          note=None if s.values is None else f"{s.variables[0]} in {sp.sstr(s.values)}")
         return
     f = sp.Matrix(sp.symbols("f_x f_y f_z", real=True))

@@ -36,6 +36,7 @@ class _Equation:
     lhs: str
     rhs: object
     note: str | None = None
+    plain: str | None = None
 
 
 @dataclass
@@ -97,7 +98,7 @@ class Derivation:
         self._blocks.append(_Text(text if latex else escape_text(text), False,
                                   plain if plain is not None else (None if latex else text)))
 
-    def equation(self, lhs: str, rhs, note: str | None = None) -> None:
+    def equation(self, lhs: str, rhs, note: str | None = None, plain: str | None = None) -> None:
         r"""Add the numbered equation ``lhs = rhs``.
 
         Parameters
@@ -108,6 +109,8 @@ class Derivation:
         rhs : sympy expression or Matrix
         note : str, optional
             A plain-text remark printed beside the equation (``eq. 14``).
+        plain : str, optional
+            The left side for :meth:`to_text` (default: derived from ``lhs``).
 
         Raises
         ------
@@ -120,7 +123,7 @@ class Derivation:
         rhs = _as_printable(rhs)
         if not self._blocks or not isinstance(self._blocks[-1], _Group):
             self._blocks.append(_Group())
-        self._blocks[-1].equations.append(_Equation(lhs, rhs, note))
+        self._blocks[-1].equations.append(_Equation(lhs, rhs, note, plain))
 
     @property
     def equations(self) -> list:
@@ -206,7 +209,7 @@ class Derivation:
             for e in b.equations:
                 rhs = sp.sstr(list(e.rhs) if isinstance(e.rhs, sp.MatrixBase) and 1 in e.rhs.shape else
                               (e.rhs.tolist() if isinstance(e.rhs, sp.MatrixBase) else e.rhs))
-                line = f"{plain_name(e.lhs)} = {rhs}"
+                line = f"{e.plain if e.plain is not None else plain_name(e.lhs)} = {rhs}"
                 if e.note:
                     line += f"   ({e.note})"
                 out.append(line)

@@ -51,7 +51,8 @@ class Singularity:
 
     def __str__(self) -> str:
         text = f"{self.factor} = 0"
-        if self.values is not None and isinstance(self.values, sp.FiniteSet) and len(self.variables) == 1:
+        if (self.values is not None and isinstance(self.values, sp.FiniteSet) and len(self.variables) == 1
+                and self.factor != self.variables[0]):
             vals = ", ".join(sp.sstr(v) for v in self.values)
             text += f"  ({self.variables[0]} = {vals})"
         return text

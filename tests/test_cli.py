@@ -82,3 +82,65 @@ def test_usage_errors_exit_2(args):
 def test_debug_shows_traceback():
     p = run("--debug", "derive", "euler", "ZZY")
     assert p.returncode != 0 and "Traceback" in p.stderr
+
+
+@pytest.mark.parametrize("what", ["velocities", "jacobian", "singularities", "statics", "fk"])
+@pytest.mark.parametrize("fmt", ["text", "latex"])
+def test_every_what_and_document_format(what, fmt):
+    p = run("derive", "scara", "--what", what, "--format", fmt)
+    assert p.returncode == 0, p.stderr
+    assert ("\\documentclass" in p.stdout) == (fmt == "latex")
+
+
+@pytest.mark.parametrize("what", ["fk", "jacobian", "velocities"])
+def test_python_format_is_runnable_code(what, tmp_path):
+    out = tmp_path / "gen.py"
+    p = run("derive", "planar-3r", "--what", what, "--format", "python", "-o", str(out))
+    assert p.returncode == 0, p.stderr
+    ns = {}
+    exec(compile(out.read_text(), str(out), "exec"), ns)
+    fn = [v for k, v in ns.items() if k.startswith("planar_3r_")][0]
+    args = ([0.1, 0.2, 0.3],) if what != "velocities" else ([0.1, 0.2, 0.3], [1.0, 0.0, 0.0])
+    res = fn(*args)
+    assert isinstance(res, list) and res
+
+
+def test_c_format_writes_compilable_pair(tmp_path):
+    import shutil
+    out = tmp_path / "ur5_j.c"
+    p = run("derive", "ur5", "--what", "jacobian", "--format", "c", "-o", str(out))
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "ur5_j.h").exists()
+    cc = shutil.which("gcc") or shutil.which("cc")
+    r = subprocess.run([cc, "-c", "-std=c99", "-Wall", "-Werror", str(out), "-o", str(tmp_path / "x.o")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+
+
+def test_code_for_statics_is_a_usage_error():
+    assert run("derive", "planar-3r", "--what", "statics", "--format", "c").returncode == 2
+
+
+def test_robot_files_on_the_command_line(tmp_path):
+    import os
+    here = os.path.dirname(__file__)
+    p = run("derive", os.path.join(here, "data", "ur5.urdf"), "--what", "singularities")
+    assert p.returncode == 0, p.stderr
+    assert "sin(theta_5) = 0" in p.stdout
+    from symkin import robots
+    from symkin.robotfile import to_toml
+    f = tmp_path / "arm.toml"
+    f.write_text(to_toml(robots.planar_3r()))
+    p = run("derive", str(f))
+    assert p.returncode == 0 and "^3 V_3" in p.stdout
+    bad = tmp_path / "bad.toml"
+    bad.write_text('variables = ["q"]\n[[rows]]\ntheta = "__import__(\'os\')"')
+    p = run("derive", str(bad))
+    assert p.returncode == 1 and "unexpected character" in p.stderr and "Traceback" not in p.stderr
+    assert run("derive", str(tmp_path / "missing.urdf")).returncode == 1
+
+
+def test_help_everywhere():
+    for args in (("--help",), ("derive", "--help"), ("robots", "--help"), ("demo", "--help")):
+        p = run(*args)
+        assert p.returncode == 0 and "usage:" in p.stdout
