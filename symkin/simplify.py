@@ -180,18 +180,26 @@ def _poly_terms(expr: sp.Expr, reduce: bool = True) -> dict:
     if f is None:
         return {frozenset(): sp.expand(expr)}
     if reduce and n_angles:
-        candidates = [f, f.rem([G[2 * i] ** 2 + G[2 * i + 1] ** 2 - 1 for i in range(n_angles)])]
-        # the other direction, cos² → 1 - sin², in a ring with cosines first
-        swapped = list(gens)
-        for i in range(n_angles):
-            swapped[2 * i], swapped[2 * i + 1] = gens[2 * i + 1], gens[2 * i]
-        R2, *G2 = ring(swapped, f.ring.domain)
-        f2 = R2(f.as_expr()).rem([G2[2 * i] ** 2 + G2[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
-        best = min(candidates, key=lambda p: len(p.terms()))
-        if len(f2.terms()) < len(best.terms()):
-            f, gens = f2, swapped
-        else:
-            f = best
+        fr = f.rem([G[2 * i] ** 2 + G[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
+        best = fr if len(fr.terms()) <= len(f.terms()) else f
+        # the other direction, cos² → 1 - sin², is worth trying only if a cos² occurs
+        if any(m[2 * i + 1] >= 2 for m in f.monoms() for i in range(n_angles)):
+            swapped = list(gens)
+            for i in range(n_angles):
+                swapped[2 * i], swapped[2 * i + 1] = gens[2 * i + 1], gens[2 * i]
+
+            def swap(m):
+                m = list(m)
+                for i in range(n_angles):
+                    m[2 * i], m[2 * i + 1] = m[2 * i + 1], m[2 * i]
+                return tuple(m)
+
+            R2, *G2 = ring(swapped, f.ring.domain)
+            f2 = R2.from_dict({swap(m): c for m, c in f.terms()})
+            f2 = f2.rem([G2[2 * i] ** 2 + G2[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
+            if len(f2.terms()) < len(best.terms()):
+                best, gens = f2, swapped
+        f = best
     to_sympy = f.ring.domain.to_sympy
     out = {}
     for monom, coeff in f.terms():
@@ -334,12 +342,14 @@ def _simplify_scalar(expr, group):
     if expr.is_Atom:
         return expr
     terms = _poly_terms(expr)
+    collapsed = False
     for _ in range(64):
         terms, changed = _collapse_pass(terms)
         if not changed:
             break
-    # composite angles may now pair up as sin² + cos²
-    terms = _poly_terms(_terms_expr(terms))
+        collapsed = True
+    if collapsed:  # composite angles may now pair up as sin² + cos²
+        terms = _poly_terms(_terms_expr(terms))
     return _group(terms, group)
 
 
