@@ -116,9 +116,7 @@ def _prepare(args, expr, params):
     flat, spec = _flatten_args(args)
     if isinstance(expr, sp.MatrixBase):
         expr = sp.ImmutableMatrix(expr)
-        shape = expr.shape
-        if 1 in shape and not isinstance(expr, sp.MatrixBase):
-            shape = (max(shape),)
+        shape = (expr.rows,) if expr.cols == 1 else expr.shape  # a column vector gives (..., n)
     elif isinstance(expr, (list, tuple)):
         expr = sp.ImmutableMatrix(expr)
         shape = (len(expr),) if expr.cols == 1 else expr.shape
@@ -137,6 +135,9 @@ def _prepare(args, expr, params):
 # ---------------------------------------------------------------------------
 # The callable
 # ---------------------------------------------------------------------------
+
+_F64 = np.dtype(np.float64)
+
 
 class NumericFunction:
     """A compiled numeric function ``f(*args, out=None)``.
@@ -217,6 +218,14 @@ class NumericFunction:
 
     def __call__(self, *values, out=None):
         x = values[0] if len(values) == 1 else None
+        if out is None and x.__class__ is np.ndarray and x.shape == self._last and x.dtype is _F64 \
+                and self._one_seq:
+            # leanest path: one configuration as a float64 vector
+            if self.backend == "c":
+                res = np.empty(self.shape)
+                self._kernel(x, res)  # the C side checks contiguity and the "d" format
+                return res
+            return np.array(self._single(x.tolist())).reshape(self.shape)
         if (x.__class__ is np.ndarray and x.dtype == np.float64 and self._one_seq
                 and x.shape[-1:] == self._last and x.flags.c_contiguous):
             S = x.shape[:-1]  # fast path: one float64 array, already packed
@@ -376,6 +385,7 @@ _EXT_TEMPLATE = r"""
 #include <Python.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #define N_IN {n_in}
 #define N_OUT {n_out}
@@ -386,8 +396,10 @@ static inline void kernel(const double *restrict in, double *restrict out) {{
 {body}
 }}
 
-static void kernel_block(const double *restrict in, double *restrict out) {{
+static void kernel_block(const double *restrict in, double *restrict dst) {{
+    double out[BLOCK * N_OUT];  /* written stridedly in cache, copied out contiguously */
 {block_body}
+    memcpy(dst, out, sizeof out);
 }}
 
 static void run(const double *x, double *y, Py_ssize_t n) {{
@@ -400,8 +412,13 @@ static void run(const double *x, double *y, Py_ssize_t n) {{
 static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {{
     if (nargs != 2) {{ PyErr_SetString(PyExc_TypeError, "eval(x, out)"); return NULL; }}
     Py_buffer bx, by;
-    if (PyObject_GetBuffer(args[0], &bx, PyBUF_C_CONTIGUOUS) < 0) return NULL;
-    if (PyObject_GetBuffer(args[1], &by, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE) < 0) {{ PyBuffer_Release(&bx); return NULL; }}
+    if (PyObject_GetBuffer(args[0], &bx, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) return NULL;
+    if (PyObject_GetBuffer(args[1], &by, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE | PyBUF_FORMAT) < 0) {{ PyBuffer_Release(&bx); return NULL; }}
+    if (!bx.format || strcmp(bx.format, "d") != 0 || !by.format || strcmp(by.format, "d") != 0) {{
+        PyBuffer_Release(&bx); PyBuffer_Release(&by);
+        PyErr_SetString(PyExc_TypeError, "input and output must be float64 arrays");
+        return NULL;
+    }}
     Py_ssize_t n = bx.len / (Py_ssize_t)(sizeof(double) * N_IN);
     if (bx.len != n * (Py_ssize_t)(sizeof(double) * N_IN) || by.len != n * (Py_ssize_t)(sizeof(double) * N_OUT)) {{
         PyBuffer_Release(&bx); PyBuffer_Release(&by);
@@ -458,10 +475,11 @@ def _build_c(fn):
         raise CompileError("the C backend needs a C compiler (cc, gcc or clang) on PATH; use backend='numpy'")
     body = c_kernel_body(fn.symbols, fn.entries)
     block_body = c_block_body(fn.symbols, fn.entries, C_BLOCK, fn.n_inputs, fn.n_outputs)
-    digest = hashlib.sha256((body + block_body + " ".join(C_FLAGS) + sys.version).encode()).hexdigest()[:16]
+    template = _EXT_TEMPLATE.format(n_in=fn.n_inputs, n_out=fn.n_outputs, body=body, block_body=block_body,
+                                    block=C_BLOCK, modname="@MODNAME@")
+    digest = hashlib.sha256((template + " ".join(C_FLAGS) + sys.version).encode()).hexdigest()[:16]
     modname = f"_symkin_{digest}"
-    source = _EXT_TEMPLATE.format(n_in=fn.n_inputs, n_out=fn.n_outputs, body=body, block_body=block_body,
-                                  block=C_BLOCK, modname=modname)
+    source = template.replace("@MODNAME@", modname)
     path = os.path.join(_cache_dir(), modname + sysconfig.get_config_var("EXT_SUFFIX"))
     if not os.path.exists(path):
         include = sysconfig.get_paths()["include"]
@@ -475,6 +493,11 @@ def _build_c(fn):
             if p.returncode != 0:
                 raise CompileError(f"C compilation failed ({' '.join(cmd[:2])} ...): {p.stderr.strip()[:2000]}")
             shutil.move(tmp_out, path)
+    # libgomp reads its settings when it is first loaded (with the first
+    # compiled module). Its default busy-wait after a parallel loop steals a
+    # core from the caller on small machines and in Jupyter; passive waiting
+    # costs nothing measurable here. A user's own setting is respected.
+    os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
     loader = importlib.machinery.ExtensionFileLoader(modname, path)
     spec = importlib.util.spec_from_file_location(modname, path, loader=loader)
     module = importlib.util.module_from_spec(spec)
