@@ -29,6 +29,7 @@ Z-Y-X Euler angles: body-fixed angular velocity
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 import sympy as sp
@@ -290,6 +291,12 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("symkin: interrupted\n")
         return 130
+    except BrokenPipeError:  # `symkin robots | head`: the reader left; not an error
+        try:
+            sys.stdout = open(os.devnull, "w")
+        except OSError:
+            pass
+        return 0
     except (SymkinError, ValueError, TypeError, OSError) as exc:
         if args.debug:
             raise
