@@ -218,14 +218,17 @@ class NumericFunction:
 
     def __call__(self, *values, out=None):
         x = values[0] if len(values) == 1 else None
-        if out is None and x.__class__ is np.ndarray and x.shape == self._last and x.dtype is _F64 \
-                and self._one_seq:
+        if x.__class__ is np.ndarray and x.shape == self._last and x.dtype is _F64 and self._one_seq:
             # leanest path: one configuration as a float64 vector
             if self.backend == "c":
-                res = np.empty(self.shape)
-                self._kernel(x, res)  # the C side checks contiguity and the "d" format
-                return res
-            return np.array(self._single(x.tolist())).reshape(self.shape)
+                if out is None:
+                    out = np.empty(self.shape)
+                elif not (out.__class__ is np.ndarray and out.shape == self.shape and out.dtype is _F64):
+                    self._check_out(out, ())
+                self._kernel(x, out)  # the C side checks contiguity, writability and the "d" format
+                return out
+            if out is None:
+                return np.array(self._single(x.tolist())).reshape(self.shape)
         if (x.__class__ is np.ndarray and x.dtype == np.float64 and self._one_seq
                 and x.shape[-1:] == self._last and x.flags.c_contiguous):
             S = x.shape[:-1]  # fast path: one float64 array, already packed
