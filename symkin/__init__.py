@@ -53,6 +53,8 @@ from .latex import LectureLatexPrinter, latex
 from .latex import quantity as latex_quantity
 from .document import Derivation
 from .numeric import NumericFunction, lambdify
+from . import parallel
+from .parallel import ClosedLoop, MechanismError
 from .jacobian import AnalyticalJacobian, Jacobian, analytical_jacobian, jacobian, singularities
 from .statics import condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid
 from .singular import Singularity, singular_conditions
@@ -69,6 +71,7 @@ __all__ = [
     "SerialChain", "Link", "Revolute", "Prismatic", "Fixed",
     "FrameVelocity", "LinkVelocities", "link_velocities", "robots",
     "LectureLatexPrinter", "latex", "latex_quantity", "Derivation", "lambdify", "NumericFunction",
+    "parallel", "ClosedLoop", "MechanismError",
     "Jacobian", "AnalyticalJacobian", "jacobian", "analytical_jacobian", "singularities",
     "joint_forces", "manipulability", "condition_number", "velocity_ellipsoid", "force_ellipsoid", "null_wrench",
     "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",

@@ -138,6 +138,19 @@ def _cmd_derive(args) -> int:
         return 0
     if args.sequence:
         raise _Usage(f"unexpected argument {args.sequence!r} after the robot name")
+    from . import parallel
+
+    if target.lower() in parallel.CATALOGUE:
+        what = args.what or "jacobian"
+        if what not in parallel.WHAT:
+            raise _Usage(f"for a parallel mechanism --what is one of {', '.join(parallel.WHAT)}, not {what!r}")
+        if args.format not in ("text", "latex"):
+            raise _Usage("parallel mechanisms are derived as --format text or latex")
+        _emit(parallel.derivation(parallel.get(target.lower())(), what), args.format, args.output)
+        return 0
+    args.what = args.what or "velocities"
+    if args.what not in ("velocities", "jacobian", "singularities", "statics", "fk"):
+        raise _Usage(f"for a serial robot --what is velocities, jacobian, singularities, statics or fk, not {args.what!r}")
     chain = _robot(target)
     frame = None
     if args.frame is not None:
@@ -229,6 +242,11 @@ def _cmd_robots(args) -> int:
         kinds = "".join(k if k != "fixed" else "" for k in chain.kinds)
         first = (fn.__doc__ or "").strip().splitlines()[0]
         sys.stdout.write(f"{name:16s} {kinds:8s} {first}\n")
+    from . import parallel
+
+    for name, fn in sorted(parallel.CATALOGUE.items()):
+        first = (fn.__doc__ or "").strip().splitlines()[0]
+        sys.stdout.write(f"{name:16s} {'closed':8s} {first}\n")
     return 0
 
 
@@ -260,8 +278,10 @@ def _parser() -> argparse.ArgumentParser:
     der.add_argument("target", nargs="?", metavar="ROBOT",
                      help="catalogue name (symkin robots), a robot file (.toml, .urdf), or 'euler'")
     der.add_argument("sequence", nargs="?", metavar="SEQ", help="Euler sequence, after 'euler' (e.g. ZYZ)")
-    der.add_argument("--what", choices=("velocities", "jacobian", "singularities", "statics", "fk"),
-                     default="velocities")
+    der.add_argument("--what", choices=("velocities", "jacobian", "singularities", "statics", "fk",
+                                        "constraints", "all"),
+                     help="serial robots: velocities (default), jacobian, singularities, statics, fk; "
+                          "parallel mechanisms: jacobian (default), constraints, singularities, all")
     der.add_argument("--frame", help="robot: frame number to describe the last frame's velocity in; "
                                      "euler: space or body")
     der.add_argument("--extrinsic", action="store_true", help="Euler angles about fixed axes")

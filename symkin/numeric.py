@@ -116,7 +116,7 @@ def _prepare(args, expr, params):
     flat, spec = _flatten_args(args)
     if isinstance(expr, sp.MatrixBase):
         expr = sp.ImmutableMatrix(expr)
-        shape = (expr.rows,) if expr.cols == 1 else expr.shape  # a column vector gives (..., n)
+        shape = (expr.rows,) if expr.cols == 1 and expr.rows > 1 else expr.shape  # a column vector gives (..., n)
     elif isinstance(expr, (list, tuple)):
         expr = sp.ImmutableMatrix(expr)
         shape = (len(expr),) if expr.cols == 1 else expr.shape

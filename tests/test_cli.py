@@ -144,3 +144,11 @@ def test_help_everywhere():
     for args in (("--help",), ("derive", "--help"), ("robots", "--help"), ("demo", "--help")):
         p = run(*args)
         assert p.returncode == 0 and "usage:" in p.stdout
+
+
+@pytest.mark.parametrize("name", ["four-bar", "3-rpr", "stewart"])
+def test_parallel_mechanisms_on_the_command_line(name):
+    p = run("derive", name, "--what", "jacobian")
+    assert p.returncode == 0, p.stderr
+    assert "[J_x]" in p.stdout and "[J_theta]" in p.stdout
+    assert run("derive", name, "--what", "fk").returncode == 2
