@@ -111,16 +111,7 @@ def _emit(doc, fmt: str, output: str | None) -> None:
         else:
             sys.stdout.write(doc.to_latex())
         return
-    text = doc.to_text() + "\n"
-    if output:
-        try:
-            with open(output, "w", encoding="utf-8") as fh:
-                fh.write(text)
-        except OSError as exc:
-            raise OSError(f"cannot write {output!r}: {exc.strerror or exc}") from None
-        sys.stderr.write(f"symkin: wrote {output}\n")
-    else:
-        sys.stdout.write(text)
+    _write_or_print(doc.to_text() + "\n", output)
 
 
 def _cmd_derive(args) -> int:

@@ -80,18 +80,25 @@ def trig_reduce(expr) -> sp.Expr:
     gens, n_angles = _trig_generators(expr)
     if not gens:
         return sp.expand(expr)
+    f, G = _to_ring(expr, gens)
+    if f is None:
+        return sp.expand(expr)
+    if n_angles:
+        f = f.rem([G[2 * i] ** 2 + G[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
+    return f.as_expr()
+
+
+def _to_ring(expr, gens):
+    """``expr`` as a sparse polynomial in ``gens`` (exact rationals, floats, or anything)."""
     for domain in (sp.QQ, sp.RR, sp.EX):
         if (domain is sp.QQ and expr.has(sp.Float)) or (domain is sp.RR and not expr.has(sp.Float)):
             continue
         try:
             R, *G = ring(gens, domain)
-            f = R(expr)
+            return R(expr), G
         except (CoercionFailed, GeneratorsError, PolynomialError, ValueError):
             continue
-        if n_angles:
-            f = f.rem([G[2 * i] ** 2 + G[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
-        return f.as_expr()
-    return sp.expand(expr)
+    return None, None
 
 
 def is_trig_zero(expr) -> bool:
@@ -167,16 +174,7 @@ def _poly_terms(expr: sp.Expr, reduce: bool = True) -> dict:
     gens, n_angles = _trig_generators(expr)
     if not gens:
         return {frozenset(): expr} if expr != 0 else {}
-    f = None
-    for domain in (sp.QQ, sp.RR, sp.EX):
-        if (domain is sp.QQ and expr.has(sp.Float)) or (domain is sp.RR and not expr.has(sp.Float)):
-            continue
-        try:
-            R, *G = ring(gens, domain)
-            f = R(expr)
-            break
-        except (CoercionFailed, GeneratorsError, PolynomialError, ValueError):
-            continue
+    f, G = _to_ring(expr, gens)
     if f is None:
         return {frozenset(): sp.expand(expr)}
     if reduce and n_angles:
