@@ -286,21 +286,15 @@ def _greedy_factor(terms: list[tuple[frozenset, sp.Expr]]) -> sp.Expr:
     for key, _ in terms:
         for g, _e in key:
             counts[g] = counts.get(g, 0) + 1
-    best = None
-    if counts:
-        best = max(counts, key=lambda g: (counts[g], sp.default_sort_key(g) if False else 0))
-        top = counts[best]
-        # deterministic tie-break: among the most frequent, the first in SymPy order
-        best = min((g for g, n in counts.items() if n == top), key=sp.default_sort_key)
-        if top < 2:
-            best = None
-    if best is None:
+    top = max(counts.values(), default=0)
+    if top < 2:
         return sp.Add(*[c * _mono_expr(k) for k, c in terms])
+    # the factor shared by most terms; ties broken by SymPy's order, so the result is deterministic
+    best = min((g for g, n in counts.items() if n == top), key=sp.default_sort_key)
     inner, outer = [], []
     for key, c in terms:
         d = dict(key)
         if best in d:
-            e = d[best]
             new = frozenset((g, x - 1 if g == best else x) for g, x in key if not (g == best and x == 1))
             inner.append((new, c))
         else:
