@@ -131,18 +131,19 @@ def _cmd_derive(args) -> int:
         raise _Usage(f"unexpected argument {args.sequence!r} after the robot name")
     from . import parallel
 
-    if target.lower() in parallel.CATALOGUE:
+    mech = parallel.get(target.lower())() if target.lower() in parallel.CATALOGUE else _robot(target)
+    if isinstance(mech, parallel.ClosedLoop):
         what = args.what or "jacobian"
         if what not in parallel.WHAT:
             raise _Usage(f"for a parallel mechanism --what is one of {', '.join(parallel.WHAT)}, not {what!r}")
         if args.format not in ("text", "latex"):
             raise _Usage("parallel mechanisms are derived as --format text or latex")
-        _emit(parallel.derivation(parallel.get(target.lower())(), what), args.format, args.output)
+        _emit(parallel.derivation(mech, what), args.format, args.output)
         return 0
+    chain = mech
     args.what = args.what or "velocities"
     if args.what not in ("velocities", "jacobian", "singularities", "statics", "fk"):
         raise _Usage(f"for a serial robot --what is velocities, jacobian, singularities, statics or fk, not {args.what!r}")
-    chain = _robot(target)
     frame = None
     if args.frame is not None:
         try:

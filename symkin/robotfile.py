@@ -76,7 +76,12 @@ class RobotFileError(SymkinError, ValueError):
 # The expression grammar
 # ---------------------------------------------------------------------------
 
-_TOKEN = re.compile(r"\s*(?:(\d+\.\d*|\.\d+|\d+)([eE][+-]?\d+)?|([A-Za-z_][A-Za-z0-9_]*)|(.))")
+_TOKEN = re.compile(r"\s*(?:(\d+\.\d*|\.\d+|\d+)([eE][+-]?\d+)?|([A-Za-z_][A-Za-z0-9_]*)|(\*\*|.))")
+
+#: Functions a mechanism file's equations may call (robot files call none).
+FUNCTIONS = {"sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
+#: Largest integer power in an equation.
+MAX_POWER = 8
 
 
 def _tokens(text: str):
@@ -94,7 +99,7 @@ def _tokens(text: str):
         elif other is not None:
             if other.isspace():
                 pass
-            elif other in "+-*/()":
+            elif other in ("+", "-", "*", "/", "(", ")", "**"):
                 out.append(("op", other))
             else:
                 raise RobotFileError(f"unexpected character {other!r} in expression {text!r}")
@@ -102,14 +107,17 @@ def _tokens(text: str):
     return out
 
 
-def parse_expr(text, symbols: Mapping | None = None, where: str = "expression") -> sp.Expr:
+def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
+               functions: Mapping | None = None) -> sp.Expr:
     """Parse a number or expression of a robot file into SymPy, safely.
 
     Grammar: ``expr := term (('+'|'-') term)*``, ``term := factor (('*'|'/')
     factor)*``, ``factor := ('+'|'-') factor | number | 'pi' | name |
     '(' expr ')'``. Decimal numbers become exact rationals. A name is looked
     up in ``symbols``; unknown names are an error (so a file cannot conjure
-    a function such as ``__import__``).
+    a function such as ``__import__``). With ``functions`` (for the
+    equations of mechanism files: :data:`FUNCTIONS`), those calls and
+    integer powers ``x**n`` (n ≤ :data:`MAX_POWER`) are allowed too.
 
     Examples
     --------
@@ -174,15 +182,34 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression") 
         return value
 
     def factor(depth):
-        kind, val = take()
-        if kind == "op" and val in "+-":
+        if peek() in (("op", "+"), ("op", "-")):
+            val = take()[1]
             f = factor(depth + 1)
             return f if val == "+" else -f
+        base = atom(depth)
+        if peek() == ("op", "**"):
+            if not functions:
+                raise RobotFileError(f"{where}: powers are not allowed here ({text!r})")
+            take()
+            kind, val = take()
+            if kind != "num" or not val.isdigit() or int(val) > MAX_POWER:
+                raise RobotFileError(f"{where}: a power must be a whole number up to {MAX_POWER}, in {text!r}")
+            return base ** int(val)
+        return base
+
+    def atom(depth):
+        kind, val = take()
         if kind == "num":
             return sp.Rational(val)
         if kind == "name":
             if peek() == ("op", "("):
-                raise RobotFileError(f"{where}: function calls are not allowed ({val}(...))")
+                if not functions or val not in functions:
+                    raise RobotFileError(f"{where}: function calls are not allowed ({val}(...))")
+                take()
+                inner = expr(depth + 1)
+                if take() != ("op", ")"):
+                    raise RobotFileError(f"{where}: missing ')' in {text!r}")
+                return functions[val](inner)
             if val == "pi":
                 return sp.pi
             if val not in symbols:
@@ -306,6 +333,19 @@ def from_toml(source, name: str | None = None) -> SerialChain:
         return SerialChain.from_dh(out_rows, convention, name=str(data.get("name", name or "robot")), parameters=params)
     except DHError as exc:
         raise RobotFileError(f"{where}: {exc}") from None
+
+
+def _expr_text_any(e) -> str:
+    """Text of an equation (functions and powers allowed) that parses back to ``e``."""
+    text = sp.sstr(e)
+    syms = {s.name: s for s in e.free_symbols}
+    try:
+        ok = parse_expr(text, syms, functions=FUNCTIONS) == e
+    except RobotFileError:
+        ok = False
+    if not ok:
+        raise RobotFileError(f"cannot write {e} in the mechanism-file grammar")
+    return text
 
 
 def _expr_text(e) -> str:
@@ -518,7 +558,8 @@ def _leads_to(joint, tip, children):
 
 
 def load(path) -> SerialChain:
-    """Load a robot file by extension: ``.toml`` or ``.urdf``.
+    """Load a robot file by extension: ``.toml`` (a serial DH chain, or a
+    closed-loop mechanism when it says ``kind = "closed-loop"``) or ``.urdf``.
 
     Raises
     ------
@@ -530,7 +571,11 @@ def load(path) -> SerialChain:
         raise OSError(f"no such robot file: {p!r}")
     ext = os.path.splitext(p)[1].lower()
     if ext == ".toml":
-        return from_toml(os.fspath(p), name=os.path.basename(p))
+        text = _read_text(p)
+        if re.search(r'^\s*kind\s*=\s*"closed-loop"', text, re.MULTILINE):
+            from .mechanismfile import from_toml as mechanism_from_toml
+            return mechanism_from_toml(text, name=os.path.basename(p))
+        return from_toml(text, name=os.path.basename(p))
     if ext in (".urdf", ".xml"):
         return from_urdf(os.fspath(p))
     raise RobotFileError(f"{p}: unknown robot file type {ext!r}; expected .toml or .urdf")

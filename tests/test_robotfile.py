@@ -52,7 +52,7 @@ def test_expression_grammar():
     assert parse_expr("0.4318") == sp.Rational(4318, 10000)
     assert parse_expr("1e-3") == sp.Rational(1, 1000)
     for bad, msg in [("__import__('os')", "unexpected character"), ("os.system", "unexpected character"),
-                     ("exec(1)", "function calls are not allowed"), ("q ** 2", "unexpected"),
+                     ("exec(1)", "function calls are not allowed"), ("q ** 2", "powers are not allowed"),
                      ("lambda: 1", "unexpected character"), ("x", "unknown name 'x'"), ("1/0", "division by zero"),
                      ("(" * 40 + "1" + ")" * 40, "nested deeper"), ("1 +", "incomplete"), ("", "empty"),
                      ("a" * 600, "longer than")]:

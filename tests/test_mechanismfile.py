@@ -1,0 +1,62 @@
+"""Closed-loop mechanisms as TOML: round trip, the equation grammar, hostile files, the CLI."""
+
+import subprocess
+import sys
+
+import pytest
+import sympy as sp
+
+from symkin.mechanismfile import from_toml, to_toml
+from symkin.parallel import MechanismError, five_bar, four_bar, stewart_gough, three_rpr
+from symkin.robotfile import RobotFileError, load, parse_expr
+
+
+@pytest.mark.parametrize("make", [four_bar, five_bar, three_rpr])
+def test_round_trip(make, tmp_path):
+    m = make()
+    path = tmp_path / "m.toml"
+    path.write_text(to_toml(m))
+    back = load(path)
+    assert back.equations == m.equations and back.parameters == m.parameters
+    assert (back.actuated, back.passive, back.output) == (m.actuated, m.passive, m.output)
+    # the loaded mechanism analyses the same
+    assert [str(s) for s in back.singularities()] == [str(s) for s in m.singularities()]
+
+
+def test_spatial_twist_mechanism_is_refused_clearly():
+    with pytest.raises(RobotFileError, match="twist map"):
+        to_toml(stewart_gough())
+
+
+def test_equation_grammar_allows_only_whitelisted_functions_and_small_powers():
+    x = sp.Symbol("x")
+    f = {"sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
+    assert parse_expr("sin(x)**2 + cos(x)**2", {"x": x}, functions=f) == sp.sin(x) ** 2 + sp.cos(x) ** 2
+    for bad, msg in [("exp(x)", "function calls are not allowed"), ("x**x", "whole number"),
+                     ("x**99", "whole number"), ("__import__('os')", "unexpected character")]:
+        with pytest.raises(RobotFileError, match=msg):
+            parse_expr(bad, {"x": x}, functions=f)
+    with pytest.raises(RobotFileError, match="powers are not allowed"):
+        parse_expr("x**2", {"x": x})  # robot files (DH rows) allow no powers
+
+
+@pytest.mark.parametrize("text,err,msg", [
+    ('kind = "closed-loop"\nactuated = ["t"]\nequations = ["t"]\nexec = "x"', RobotFileError, "unknown key 'exec'"),
+    ('kind = "serial"\nactuated = ["t"]\nequations = ["t"]', RobotFileError, "closed-loop"),
+    ('kind = "closed-loop"\nactuated = ["t"]\nequations = ["os.system(1)"]', RobotFileError, "unexpected character"),
+    ('kind = "closed-loop"\nactuated = ["t"]\noutput = ["x"]\nequations = ["t - x", "t + x"]',
+     MechanismError, "equation"),
+    ('kind = "closed-loop"\nactuated = ["t"]\noutput = ["t"]\nequations = ["t"]', MechanismError, "t"),
+])
+def test_hostile_or_broken_mechanism_files(text, err, msg):
+    with pytest.raises(err, match=msg):
+        from_toml(text)
+
+
+def test_cli_reads_a_mechanism_file(tmp_path):
+    path = tmp_path / "fourbar.toml"
+    path.write_text(to_toml(four_bar()))
+    p = subprocess.run([sys.executable, "-m", "symkin", "derive", str(path), "--what", "singularities"],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    assert "II: sin(phi - psi) = 0" in p.stdout
