@@ -47,6 +47,7 @@ import sympy as sp
 from .coords import Coordinate, time_derivative
 from .errors import DHError, FrameIndexError
 from .rotation import _vector3, rot, rot_x, rot_z
+from .simplify import matmul
 from .simplify import simplify as _simplify
 
 __all__ = [
@@ -222,7 +223,7 @@ class Link:
         return {Revolute: "R", Prismatic: "P", Fixed: "fixed"}.get(type(self.joint), type(self.joint).__name__)
 
     def transform(self) -> sp.ImmutableMatrix:
-        return sp.ImmutableMatrix(self.pre * self.joint.motion() * self.post)
+        return matmul(matmul(self.pre, self.joint.motion()), self.post)
 
 
 # ---------------------------------------------------------------------------
@@ -447,7 +448,7 @@ class SerialChain:
     def _base_transforms(self) -> tuple:
         Ts = [sp.ImmutableMatrix.eye(4)]
         for link in self.links:
-            T = Ts[-1] * link.transform()
+            T = matmul(Ts[-1], link.transform())
             Ts.append(transform(self._simp(_R(T)), self._simp(_p(T))))
         return tuple(Ts)
 
@@ -469,7 +470,7 @@ class SerialChain:
             return transform(R.T, self._simp(-R.T * p))
         T = sp.ImmutableMatrix.eye(4)
         for link in self.links[j:i]:
-            T = T * link.transform()
+            T = matmul(T, link.transform())
         return transform(self._simp(_R(T)), self._simp(_p(T)))
 
     def rotation(self, i: int, j: int = 0) -> sp.ImmutableMatrix:

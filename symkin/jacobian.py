@@ -38,6 +38,7 @@ import sympy as sp
 
 from .errors import ShapeError
 from .rotation import _vector3
+from .simplify import matmul
 from .simplify import simplify as _simplify
 from .singular import singular_conditions
 
@@ -213,8 +214,8 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
     Jv = _coefficients(v, rates)
     Jw = _coefficients(vel.omega, rates)
     if j != N:
-        R = sp.Matrix(chain.rotation(N, j))
-        Jv, Jw = R * Jv, R * Jw
+        R = chain.rotation(N, j)
+        Jv, Jw = matmul(R, Jv), matmul(R, Jw)
     M = sp.Matrix.vstack(Jv, Jw)
     M = sp.ImmutableMatrix(simp(sp.ImmutableMatrix(M)))
     return Jacobian(M, chain.coordinates, j, N, p, chain)

@@ -35,6 +35,7 @@ from functools import partial
 
 import sympy as sp
 
+from .simplify import matmul
 from .simplify import simplify as _simplify
 
 __all__ = ["FrameVelocity", "LinkVelocities", "link_velocities"]
@@ -106,8 +107,8 @@ class LinkVelocities(Sequence):
                 out.append(e)
                 continue
             R = self._chain.rotation(e.frame, j)
-            w = R * e.omega
-            v = R * e.v
+            w = matmul(R, e.omega)
+            v = matmul(R, e.v)
             if simp is not None:
                 w, v = simp(w), simp(v)
             out.append(FrameVelocity(e.frame, sp.ImmutableMatrix(w), sp.ImmutableMatrix(v), j))
@@ -194,15 +195,15 @@ def link_velocities(chain, simplify: Callable | None = _simplify, progress: Call
         RA, pA = link.pre[:3, :3], link.pre[:3, 3]
         M = link.joint.motion()
         RM, pM = M[:3, :3], M[:3, 3]
-        O = pA + RA * pM                       # {}^{i-1}O_i of the moving joint frame
-        R_back = (RA * RM).T                   # {}^i_{i-1}R
+        O = pA + matmul(RA, pM)                        # {}^{i-1}O_i of the moving joint frame
+        R_back = matmul(RA, RM).T                      # {}^i_{i-1}R
         w_rel, v_rel = link.joint.rates()
-        v = R_back * (v + w.cross(O)) + v_rel  # eqs. 14 / 16
-        w = R_back * w + w_rel                 # eqs. 13 / 15
-        if link.post != sp.eye(4):             # a constant offset B: one rigid step more
+        v = matmul(R_back, v + w.cross(O)) + v_rel     # eqs. 14 / 16
+        w = matmul(R_back, w) + w_rel                  # eqs. 13 / 15
+        if link.post != sp.eye(4):                     # a constant offset B: one rigid step more
             RB, pB = link.post[:3, :3], link.post[:3, 3]
-            v = RB.T * (v + w.cross(pB))
-            w = RB.T * w
+            v = matmul(RB.T, v + w.cross(pB))
+            w = matmul(RB.T, w)
         if simp is not None:
             w, v = simp(sp.ImmutableMatrix(w)), simp(sp.ImmutableMatrix(v))
         w, v = sp.ImmutableMatrix(w), sp.ImmutableMatrix(v)

@@ -429,3 +429,29 @@ def count_ops_cse(exprs) -> int:
     for e in reduced:
         total += sum(sp.count_ops(x) for x in e) if isinstance(e, sp.MatrixBase) else sp.count_ops(e)
     return int(total)
+
+
+def matmul(A, B) -> sp.ImmutableMatrix:
+    """Product of symbolic matrices without SymPy's zero tests.
+
+    ``Matrix.__mul__`` asks every partial sum whether it is zero, which on
+    kinematic expressions triggers slow assumption queries; here structural
+    zeros (the many 0 entries of rotations) are skipped and nothing else is
+    asked. The value is the same.
+
+    Examples
+    --------
+    >>> from sympy import Matrix, symbols
+    >>> from symkin.simplify import matmul
+    >>> a, b = symbols("a b")
+    >>> matmul(Matrix([[a, 0], [0, 1]]), Matrix([b, 1])).T
+    Matrix([[a*b, 1]])
+    """
+    if A.cols != B.rows:
+        raise ValueError(f"cannot multiply {A.rows}x{A.cols} by {B.rows}x{B.cols}")
+    out = []
+    for i in range(A.rows):
+        row = [A[i, k] for k in range(A.cols)]
+        for j in range(B.cols):
+            out.append(sp.Add(*[a * B[k, j] for k, a in enumerate(row) if a != 0 and B[k, j] != 0]))
+    return sp.ImmutableMatrix(A.rows, B.cols, out)
