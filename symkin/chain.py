@@ -474,8 +474,22 @@ class SerialChain:
         return transform(self._simp(_R(T)), self._simp(_p(T)))
 
     def rotation(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
-        """``{}^j_iR``."""
+        """``{}^j_iR``: the orientation of frame {i} described in frame {j}.
+
+        Rotations in {0} are built on their own (no positions) unless the full
+        transforms are known already; both ways give the same expressions.
+        """
+        i, j = self._check_index(i), self._check_index(j)
+        if j == 0 and "_base_transforms" not in self.__dict__:
+            return self._base_rotations[i]
         return _R(self.transform(i, j))
+
+    @cached_property
+    def _base_rotations(self) -> tuple:
+        Rs = [sp.ImmutableMatrix.eye(3)]
+        for link in self.links:
+            Rs.append(self._simp(matmul(Rs[-1], _R(link.transform()))))
+        return tuple(Rs)
 
     def origin(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
         """``{}^jO_i``: the origin of frame {i} described in frame {j}."""

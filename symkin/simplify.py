@@ -178,10 +178,14 @@ def _poly_terms(expr: sp.Expr, reduce: bool = True) -> dict:
     if f is None:
         return {frozenset(): sp.expand(expr)}
     if reduce and n_angles:
-        fr = f.rem([G[2 * i] ** 2 + G[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
-        best = fr if len(fr.terms()) <= len(f.terms()) else f
+        monoms = f.monoms()
+        if any(m[2 * i] >= 2 for m in monoms for i in range(n_angles)):  # a sin² to reduce
+            fr = f.rem([G[2 * i] ** 2 + G[2 * i + 1] ** 2 - 1 for i in range(n_angles)])
+            best = fr if len(fr.terms()) <= len(f.terms()) else f
+        else:
+            best = f
         # the other direction, cos² → 1 - sin², is worth trying only if a cos² occurs
-        if any(m[2 * i + 1] >= 2 for m in f.monoms() for i in range(n_angles)):
+        if any(m[2 * i + 1] >= 2 for m in monoms for i in range(n_angles)):
             swapped = list(gens)
             for i in range(n_angles):
                 swapped[2 * i], swapped[2 * i + 1] = gens[2 * i + 1], gens[2 * i]
