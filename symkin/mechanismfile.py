@@ -17,6 +17,9 @@ Layout::
     [readings]                           # geometric reading of singularity types (optional)
     II = "coupler and rocker collinear"
 
+A spatial platform adds ``twist = [[...], ...]``: the rows of ``∂F/∂t``
+with respect to its twist ``t = [v; ω]``.
+
 Equations use the grammar of :func:`symkin.robotfile.parse_expr` plus
 ``sin``, ``cos``, ``sqrt`` and whole-number powers; nothing is evaluated.
 
@@ -42,7 +45,7 @@ from .robotfile import FUNCTIONS, RobotFileError, _NAME, _expr_text, _expr_text_
 
 __all__ = ["from_toml", "to_toml"]
 
-_KEYS = {"kind", "name", "actuated", "passive", "output", "positive", "equations", "values", "readings"}
+_KEYS = {"kind", "name", "actuated", "passive", "output", "positive", "equations", "values", "readings", "twist"}
 
 
 def _names(data, key, where):
@@ -104,23 +107,29 @@ def from_toml(source, name: str | None = None):
     readings = data.get("readings", {})
     if not isinstance(readings, dict) or not all(isinstance(v, str) for v in readings.values()):
         raise RobotFileError(f"{where}: 'readings' must be a table of strings")
+    twist = data.get("twist")
+    if twist is not None:
+        if (not isinstance(twist, list) or not twist or not all(isinstance(r, list) for r in twist)
+                or len({len(r) for r in twist}) != 1):
+            raise RobotFileError(f"{where}: 'twist' must be a list of equal-length rows of expressions")
+        twist = sp.ImmutableMatrix([[parse_expr(e, symbols, f"{where}: twist[{i}][{j}]", functions=FUNCTIONS)
+                                     for j, e in enumerate(r)] for i, r in enumerate(twist)])
     return ClosedLoop(sp.ImmutableMatrix(equations), tuple(coords[n] for n in roles["actuated"]),
                       tuple(coords[n] for n in roles["passive"]), tuple(coords[n] for n in roles["output"]),
-                      str(data.get("name", name or "mechanism")), params, dict(readings))
+                      str(data.get("name", name or "mechanism")), params, dict(readings), twist)
 
 
 def to_toml(mech) -> str:
     """Write a closed-loop mechanism as TOML that :func:`from_toml` reads back.
 
+    A spatial platform's twist Jacobian (``∂F/∂t`` with ``t = [v; ω]``) is
+    written as the ``twist`` rows.
+
     Raises
     ------
     RobotFileError
-        For a spatial mechanism with a twist map (not expressible as
-        equations alone) or an expression outside the grammar.
+        For an expression outside the grammar.
     """
-    if getattr(mech, "twist", None) is not None:
-        raise RobotFileError("mechanisms with a platform twist map (spatial platforms) cannot be written as TOML yet")
-
     def names(vs):
         return "[" + ", ".join(f'"{v}"' for v in vs) + "]"
 
@@ -131,10 +140,17 @@ def to_toml(mech) -> str:
     for e in mech.equations:
         lines.append(f'    "{_expr_text_any(e)}",')
     lines.append("]")
+    if getattr(mech, "twist", None) is not None:
+        lines.append("twist = [")
+        for i in range(mech.twist.rows):
+            lines.append("    [" + ", ".join(f'"{_expr_text_any(e)}"' for e in mech.twist.row(i)) + "],")
+        lines.append("]")
     if mech.parameters:
         lines += ["", "[values]"]
         for k in sorted(mech.parameters, key=lambda s: s.name):
-            lines.append(f'{k.name} = "{_expr_text(sp.sympify(mech.parameters[k]))}"')
+            v = sp.sympify(mech.parameters[k])
+            # a float is written as its shortest repr and read back as that exact decimal
+            lines.append(f'{k.name} = "{repr(float(v)) if v.is_Float else _expr_text(v)}"')
     if getattr(mech, "readings", None):
         lines += ["", "[readings]"]
         for k, v in mech.readings.items():

@@ -23,9 +23,13 @@ def test_round_trip(make, tmp_path):
     assert [str(s) for s in back.singularities()] == [str(s) for s in m.singularities()]
 
 
-def test_spatial_twist_mechanism_is_refused_clearly():
-    with pytest.raises(RobotFileError, match="twist map"):
-        to_toml(stewart_gough())
+def test_stewart_round_trip_keeps_the_twist_map():
+    m = stewart_gough()
+    back = from_toml(to_toml(m))
+    assert back.twist == m.twist and back.equations == m.equations
+    assert {k.name: float(v) for k, v in back.parameters.items()} == {k.name: float(v) for k, v in m.parameters.items()}
+    with pytest.raises(RobotFileError, match="equal-length rows"):
+        from_toml(to_toml(m).replace("twist = [", "twist = [[\"1\"],", 1))
 
 
 def test_equation_grammar_allows_only_whitelisted_functions_and_small_powers():
