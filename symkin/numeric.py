@@ -228,7 +228,7 @@ class NumericFunction:
                 self._kernel(x, out)  # the C side checks contiguity, writability and the "d" format
                 return out
             if out is None:
-                return np.array(self._single(x.tolist())).reshape(self.shape)
+                return np.fromiter(self._single(x.tolist()), _F64, self.n_outputs).reshape(self.shape)
         if (x.__class__ is np.ndarray and x.dtype == np.float64 and self._one_seq
                 and x.shape[-1:] == self._last and x.flags.c_contiguous):
             S = x.shape[:-1]  # fast path: one float64 array, already packed
