@@ -36,8 +36,7 @@ from collections.abc import Callable, Sequence
 import sympy as sp
 
 from .coords import Coordinate, coordinates, time_derivative
-from .errors import ShapeError
-from .rotation import _ELEMENTARY, _vector3, as_matrix, check_rotation, euler_factors, parse_sequence, skew
+from .rotation import _ELEMENTARY, _vector3, as_matrix, check_rotation, euler_factors, skew
 from .simplify import trig_reduce
 from .singular import Singularity, singular_conditions
 

@@ -44,9 +44,10 @@ from functools import cached_property
 
 import sympy as sp
 
-from .coords import Coordinate, time_derivative
+from .coords import Coordinate
 from .errors import DHError, FrameIndexError
-from .rotation import _vector3, rot, rot_x, rot_z
+from .joints import Fixed, Joint, Link, Prismatic, Revolute, _p, _R, transform
+from .rotation import _vector3, rot_x, rot_z
 from .simplify import matmul
 from .simplify import simplify as _simplify
 
@@ -72,159 +73,6 @@ _KEY_HINTS = {
     "offset": "write a joint offset inside theta, e.g. theta = q + pi/2",
     "type": "the joint kind key is 'joint' ('R', 'P' or 'fixed')",
 }
-
-_Z = sp.ImmutableMatrix([0, 0, 1])
-
-
-def transform(R=None, p=None) -> sp.ImmutableMatrix:
-    """Homogeneous 4×4 transform from a rotation and a translation.
-
-    Examples
-    --------
-    >>> from symkin.chain import transform
-    >>> transform(p=(1, 2, 3))[:3, 3].T
-    Matrix([[1, 2, 3]])
-    """
-    R = sp.eye(3) if R is None else sp.Matrix(R)
-    p = sp.zeros(3, 1) if p is None else sp.Matrix(_vector3(p, "translation"))
-    T = sp.eye(4)
-    T[:3, :3] = R
-    T[:3, 3] = p
-    return sp.ImmutableMatrix(T)
-
-
-def _R(T):
-    return sp.ImmutableMatrix(T[:3, :3])
-
-
-def _p(T):
-    return sp.ImmutableMatrix(T[:3, 3])
-
-
-# ---------------------------------------------------------------------------
-# Joint kinds: small types with three hooks (motion, rates, variable)
-# ---------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class Joint:
-    """Base class of joint kinds. Subclasses define the three hooks."""
-
-    def motion(self) -> sp.ImmutableMatrix:
-        """The 4×4 joint motion ``M`` in the joint frame."""
-        raise NotImplementedError
-
-    def rates(self) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
-        """Relative ``(ω, v)`` of the joint, described in the moving frame."""
-        raise NotImplementedError
-
-    @property
-    def variable(self) -> Coordinate | None:
-        """The joint variable, or ``None`` for a fixed joint."""
-        return None
-
-
-def _unit_axis(axis) -> sp.ImmutableMatrix:
-    k = _vector3(axis, "joint axis")
-    n2 = sum((e**2 for e in k), sp.S.Zero)
-    if n2.is_number and n2 == 0:
-        raise DHError(f"joint axis has zero length: {tuple(k)}")
-    if n2.is_number and n2 != 1:
-        k = k / sp.sqrt(n2)
-    return sp.ImmutableMatrix(k)
-
-
-def _single_coordinate(expr, what: str) -> Coordinate:
-    cs = [c for c in sp.sympify(expr).atoms(Coordinate) if c.order == 0]
-    if len(cs) != 1:
-        raise DHError(f"{what} must contain exactly one joint coordinate, found {len(cs)}: {expr}")
-    return cs[0]
-
-
-@dataclass(frozen=True)
-class Revolute(Joint):
-    """A rotary (R) joint: rotation by ``angle`` about ``axis``.
-
-    Examples
-    --------
-    >>> from symkin import coordinates
-    >>> from symkin.chain import Revolute
-    >>> q, = coordinates("q")
-    >>> Revolute(q).rates()[0].T
-    Matrix([[0, 0, q_dot]])
-    """
-
-    angle: sp.Expr
-    axis: sp.ImmutableMatrix = field(default=_Z)
-
-    def __post_init__(self):
-        object.__setattr__(self, "angle", sp.sympify(self.angle))
-        object.__setattr__(self, "axis", _unit_axis(self.axis))
-        _single_coordinate(self.angle, "a revolute joint angle")
-
-    @property
-    def variable(self):
-        return _single_coordinate(self.angle, "a revolute joint angle")
-
-    def motion(self):
-        return transform(rot(self.axis, self.angle))
-
-    def rates(self):
-        return self.axis * time_derivative(self.angle), sp.ImmutableMatrix.zeros(3, 1)
-
-
-@dataclass(frozen=True)
-class Prismatic(Joint):
-    """A prismatic (P) joint: translation by ``displacement`` along ``axis``."""
-
-    displacement: sp.Expr
-    axis: sp.ImmutableMatrix = field(default=_Z)
-
-    def __post_init__(self):
-        object.__setattr__(self, "displacement", sp.sympify(self.displacement))
-        object.__setattr__(self, "axis", _unit_axis(self.axis))
-        _single_coordinate(self.displacement, "a prismatic joint displacement")
-
-    @property
-    def variable(self):
-        return _single_coordinate(self.displacement, "a prismatic joint displacement")
-
-    def motion(self):
-        return transform(p=self.axis * self.displacement)
-
-    def rates(self):
-        return sp.ImmutableMatrix.zeros(3, 1), self.axis * time_derivative(self.displacement)
-
-
-@dataclass(frozen=True)
-class Fixed(Joint):
-    """No motion: the frame is rigidly attached to the previous one."""
-
-    def motion(self):
-        return sp.ImmutableMatrix.eye(4)
-
-    def rates(self):
-        z = sp.ImmutableMatrix.zeros(3, 1)
-        return z, z
-
-
-@dataclass(frozen=True)
-class Link:
-    """One step ``{}^{i-1}_iT = pre · joint.motion() · post`` of a chain."""
-
-    joint: Joint
-    pre: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix.eye(4))
-    post: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix.eye(4))
-    name: str | None = None
-    dh: tuple | None = None  # (convention, alpha, a, d, theta) when built from a DH row
-
-    @property
-    def kind(self) -> str:
-        """``"R"``, ``"P"`` or ``"fixed"``."""
-        return {Revolute: "R", Prismatic: "P", Fixed: "fixed"}.get(type(self.joint), type(self.joint).__name__)
-
-    def transform(self) -> sp.ImmutableMatrix:
-        return matmul(matmul(self.pre, self.joint.motion()), self.post)
-
 
 # ---------------------------------------------------------------------------
 # DH rows

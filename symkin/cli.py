@@ -116,7 +116,6 @@ def _emit(doc, fmt: str, output: str | None) -> None:
 
 def _cmd_derive(args) -> int:
     from .derive import euler_derivation, robot_derivation
-    from .robots import get
 
     target = args.target or "planar-3r"
     if target == "euler":
@@ -178,8 +177,6 @@ def _robot(target: str):
 def _emit_code(chain, what, frame, fmt, output, progress):
     """Generated code for FK, the Jacobian or the last frame's twist."""
     import re
-
-    import sympy as sp
 
     from .codegen import c_code, python_code
 

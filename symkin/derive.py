@@ -121,7 +121,6 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
                   + ", ".join(f"${pr.doprint(q)}$" for q in chain.coordinates) + ".", latex=True,
                   plain=f"Convention: {conv} DH. Joint variables: {', '.join(str(q) for q in chain.coordinates)}.")
     doc.paragraph(dh_table_latex(chain), latex=True, plain=dh_table_text(chain))
-    vel_labels = None
     if what == "fk":
         doc.heading("Link transforms")
         for i in range(1, chain.n_frames + 1):
