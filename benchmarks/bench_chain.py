@@ -31,44 +31,18 @@ The naive route takes about a minute per robot, so by default it runs once
 from __future__ import annotations
 
 import argparse
-import random
 import statistics
 import time
 
 import sympy as sp
-from sympy.core.cache import clear_cache
 
 import symkin
-
-ROBOTS = {"puma560": symkin.robots.puma560, "ur5": symkin.robots.ur5}
+from _common import ROBOTS, agree, cpu, dh_matrix, ops  # benchmarks/_common.py
 
 
 # ---------------------------------------------------------------------------
 # The naive SymPy route
 # ---------------------------------------------------------------------------
-
-def dh_matrix(convention, alpha, a, d, theta) -> sp.Matrix:
-    """The 4x4 DH transform of one row, written out by hand.
-
-    modified (Craig): RotX(α_{i-1}) TransX(a_{i-1}) RotZ(θ_i) TransZ(d_i);
-    standard:         RotZ(θ_i) TransZ(d_i) TransX(a_i) RotX(α_i).
-    """
-    ca, sa, ct, st = sp.cos(alpha), sp.sin(alpha), sp.cos(theta), sp.sin(theta)
-    if convention == "modified":
-        return sp.Matrix([
-            [ct, -st, 0, a],
-            [st * ca, ct * ca, -sa, -sa * d],
-            [st * sa, ct * sa, ca, ca * d],
-            [0, 0, 0, 1],
-        ])
-    if convention == "standard":
-        return sp.Matrix([
-            [ct, -st * ca, st * sa, a * ct],
-            [st, ct * ca, -ct * sa, a * st],
-            [0, sa, ca, d],
-            [0, 0, 0, 1],
-        ])
-    raise ValueError(convention)
 
 
 def naive_route(robot, stages=None):
@@ -147,16 +121,6 @@ def symkin_generic(n):
 # Measuring
 # ---------------------------------------------------------------------------
 
-def cpu(fn, *args, **kw):
-    clear_cache()
-    t0 = time.process_time()
-    result = fn(*args, **kw)
-    return time.process_time() - t0, result
-
-
-def ops(exprs) -> int:
-    return sp.count_ops(list(exprs))
-
 
 def cse_ops(exprs) -> int:
     replacements, reduced = sp.cse(list(exprs))
@@ -170,17 +134,6 @@ def sizes(V, w, p, R) -> dict:
         "total": ops(V + w + p + R),
         "cse vel": cse_ops(V + w), "cse FK": cse_ops(p + R), "cse all": cse_ops(V + w + p + R),
     }
-
-
-def agree(a, b, symbols, points=3, seed=1) -> float:
-    """Largest |a - b| over random numeric points (all symbols in [-1, 1]; lengths > 0)."""
-    rng = random.Random(seed)
-    worst = 0.0
-    fa, fb = sp.lambdify(symbols, list(a)), sp.lambdify(symbols, list(b))
-    for _ in range(points):
-        x = [rng.uniform(0.1, 1.0) if s.is_positive else rng.uniform(-1.0, 1.0) for s in symbols]
-        worst = max(worst, max(abs(u - v) for u, v in zip(fa(*x), fb(*x))))
-    return worst
 
 
 def main(argv=None):
