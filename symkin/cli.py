@@ -215,11 +215,9 @@ def _write_or_print(text, output):
     if not output:
         sys.stdout.write(text)
         return
-    try:
-        with open(output, "w", encoding="utf-8") as fh:
-            fh.write(text)
-    except OSError as exc:
-        raise OSError(f"cannot write {output!r}: {exc.strerror or exc}") from None
+    from .files import write_text
+
+    write_text(output, text)
     sys.stderr.write(f"symkin: wrote {output}\n")
 
 

@@ -27,6 +27,7 @@ import re
 import sympy as sp
 from sympy.printing.pycode import pycode
 
+from .files import write_text
 from .numeric import _prepare, c_kernel_body
 
 __all__ = ["c_code", "python_code", "write_c", "write_python"]
@@ -142,20 +143,10 @@ def write_c(directory, name: str, args, expr, params=None) -> tuple[str, str]:
     c, h = c_code(name, args, expr, params)
     paths = (os.path.join(directory, f"{name}.c"), os.path.join(directory, f"{name}.h"))
     for path, text in zip(paths, (c, h)):
-        try:
-            with open(path, "w", encoding="utf-8") as fh:
-                fh.write(text)
-        except OSError as exc:
-            raise OSError(f"cannot write {path!r}: {exc.strerror or exc}") from None
+        write_text(path, text)
     return paths
 
 
 def write_python(path, name: str, args, expr, params=None) -> str:
     """Write a standalone Python module defining ``name``; returns the path."""
-    text = python_code(name, args, expr, params)
-    try:
-        with open(path, "w", encoding="utf-8") as fh:
-            fh.write(text)
-    except OSError as exc:
-        raise OSError(f"cannot write {os.fspath(path)!r}: {exc.strerror or exc}") from None
-    return os.fspath(path)
+    return write_text(path, python_code(name, args, expr, params))

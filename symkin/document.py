@@ -20,12 +20,12 @@ True
 
 from __future__ import annotations
 
-import os
 import re
 from dataclasses import dataclass, field
 
 import sympy as sp
 
+from .files import write_text
 from .latex import LectureLatexPrinter, _as_printable, escape_text
 
 __all__ = ["Derivation"]
@@ -188,13 +188,7 @@ class Derivation:
         OSError
             With a message naming the path when it cannot be written.
         """
-        text = self.to_latex()
-        try:
-            with open(path, "w", encoding="utf-8") as fh:
-                fh.write(text)
-        except OSError as exc:
-            raise OSError(f"cannot write {os.fspath(path)!r}: {exc.strerror or exc}") from None
-        return os.fspath(path)
+        return write_text(path, self.to_latex())
 
     def to_text(self) -> str:
         """Plain-text rendering for a terminal."""

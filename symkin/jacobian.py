@@ -36,7 +36,6 @@ import itertools
 
 import sympy as sp
 
-from .errors import ShapeError
 from .rotation import _vector3
 from .simplify import matmul
 from .simplify import simplify as _simplify
@@ -471,16 +470,3 @@ def point_velocity(chain, link: int, point=None, frame: int = 0):
     J = jacobian(chain, frame=frame, point=point, link=link)
     tw = J.matrix * sp.Matrix(chain.rates)
     return sp.ImmutableMatrix(_simplify(sp.ImmutableMatrix(tw)))
-
-
-def check_wrench(F, what="wrench") -> sp.ImmutableMatrix:
-    """A 6-vector ``[f; n]`` as a column, or a clear error."""
-    try:
-        m = sp.ImmutableMatrix(F)
-    except (TypeError, ValueError, sp.SympifyError) as exc:
-        raise ShapeError(f"{what} could not be read as a 6-vector: {exc}") from None
-    if m.shape == (1, 6):
-        m = m.T
-    if m.shape != (6, 1):
-        raise ShapeError(f"{what} must have 6 components [f; n], got shape {m.shape}")
-    return m
