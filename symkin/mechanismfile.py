@@ -36,23 +36,15 @@ True
 from __future__ import annotations
 
 import re
-import tomllib
 
 import sympy as sp
 
 from .coords import Coordinate
-from .robotfile import FUNCTIONS, RobotFileError, _NAME, _expr_text, _expr_text_any, _read_text, parse_expr
+from .robotfile import FUNCTIONS, RobotFileError, _NAME, _expr_text, _expr_text_any, _load_toml, _names, parse_expr
 
 __all__ = ["from_toml", "to_toml"]
 
 _KEYS = {"kind", "name", "actuated", "passive", "output", "positive", "equations", "values", "readings", "twist"}
-
-
-def _names(data, key, where):
-    v = data.get(key, [])
-    if not isinstance(v, list) or not all(isinstance(x, str) and _NAME.match(x) and x != "pi" for x in v):
-        raise RobotFileError(f"{where}: '{key}' must be a list of names")
-    return v
 
 
 def from_toml(source, name: str | None = None):
@@ -68,14 +60,7 @@ def from_toml(source, name: str | None = None):
     from .parallel import ClosedLoop
 
     where = name or "mechanism file"
-    text = _read_text(source)
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise RobotFileError(f"{where}: not valid TOML: {exc}") from None
-    unknown = sorted(set(data) - _KEYS)
-    if unknown:
-        raise RobotFileError(f"{where}: unknown key {unknown[0]!r}; allowed keys are {', '.join(sorted(_KEYS))}")
+    data = _load_toml(source, where, _KEYS)
     if data.get("kind") != "closed-loop":
         raise RobotFileError(f"{where}: kind must be \"closed-loop\"")
     roles = {r: _names(data, r, where) for r in ("actuated", "passive", "output")}

@@ -265,6 +265,18 @@ def _names(data, key, where):
     return v
 
 
+def _load_toml(source, where: str, allowed) -> dict:
+    """The TOML table of a file or text, with its top-level keys checked."""
+    try:
+        data = tomllib.loads(_read_text(source))
+    except tomllib.TOMLDecodeError as exc:
+        raise RobotFileError(f"{where}: not valid TOML: {exc}") from None
+    unknown = sorted(set(data) - set(allowed))
+    if unknown:
+        raise RobotFileError(f"{where}: unknown key {unknown[0]!r}; allowed keys are {', '.join(sorted(allowed))}")
+    return data
+
+
 def from_toml(source, name: str | None = None) -> SerialChain:
     """Read a chain from TOML text or a ``.toml`` path (see module docstring).
 
@@ -273,15 +285,8 @@ def from_toml(source, name: str | None = None) -> SerialChain:
     RobotFileError
         For unknown keys, bad expressions, undeclared names, size limits.
     """
-    text = _read_text(source)
     where = name or "robot file"
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise RobotFileError(f"{where}: not valid TOML: {exc}") from None
-    unknown = sorted(set(data) - _TOP_KEYS)
-    if unknown:
-        raise RobotFileError(f"{where}: unknown key {unknown[0]!r}; allowed keys are {', '.join(sorted(_TOP_KEYS))}")
+    data = _load_toml(source, where, _TOP_KEYS)
     variables = _names(data, "variables", where)
     positive = set(_names(data, "positive", where))
     rows = data.get("rows")
