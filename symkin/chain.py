@@ -275,6 +275,19 @@ class SerialChain:
     def dof(self) -> int:
         return len(self.coordinates)
 
+    def frame_label(self, i: int) -> str:
+        """Label of frame i in formulas: its link name (``Tool``) or its number.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_3r
+        >>> [planar_3r().frame_label(i) for i in (0, 3, 4)]
+        ['0', '3', 'Tool']
+        """
+        i = self._check_index(i)
+        name = self.links[i - 1].name if i > 0 else None
+        return name if name and name.isalnum() else str(i)
+
     def joint_frame(self, q) -> int:
         """The frame index whose step holds the joint variable ``q``."""
         for i, link in enumerate(self.links, start=1):

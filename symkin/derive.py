@@ -124,10 +124,10 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     if what == "fk":
         doc.heading("Link transforms")
         for i in range(1, chain.n_frames + 1):
-            doc.equation(quantity("T", _label(chain, i), _label(chain, i - 1)), chain.transform(i, i - 1))
+            doc.equation(quantity("T", chain.frame_label(i), chain.frame_label(i - 1)), chain.transform(i, i - 1))
         N = chain.n_frames
         doc.heading("End-effector pose")
-        doc.equation(quantity("T", _label(chain, N), 0), chain.transform(N))
+        doc.equation(quantity("T", chain.frame_label(N), 0), chain.transform(N))
         return doc
     if what in ("jacobian", "singularities", "statics"):
         chain.link_velocities(progress=progress)
@@ -136,17 +136,17 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     vel = chain.link_velocities(progress=progress)
     doc.heading("Outward propagation, each link in its own frame (eqs. 13-16)")
     for e in vel[1:]:
-        lab = _label(chain, e.frame)
+        lab = chain.frame_label(e.frame)
         doc.equation(quantity("omega", lab), e.omega, note=_note(chain, e.frame, "omega"))
         doc.equation(quantity("V", lab), e.v, note=_note(chain, e.frame, "V"))
     N = chain.n_frames
     j = 0 if frame is None else chain._check_index(frame)
     if j != N:
         described = vel.in_frame(j)[N]
-        doc.heading(f"Last frame described in frame {{{_label(chain, j)}}}")
-        lab = _label(chain, N)
-        doc.equation(quantity("omega", lab, _label(chain, j)), described.omega)
-        doc.equation(quantity("V", lab, _label(chain, j)), described.v)
+        doc.heading(f"Last frame described in frame {{{chain.frame_label(j)}}}")
+        lab = chain.frame_label(N)
+        doc.equation(quantity("omega", lab, chain.frame_label(j)), described.omega)
+        doc.equation(quantity("V", lab, chain.frame_label(j)), described.v)
     return doc
 
 
@@ -158,19 +158,19 @@ def _jacobian_sections(doc, chain, what, frame):
     j = 0 if frame is None else chain._check_index(frame)
     if what == "jacobian":
         J = chain.jacobian(frame=j)
-        doc.heading(f"Geometric Jacobian [V; omega] of frame {_label(chain, N)}, described in frame {_label(chain, j)}")
-        doc.equation("{}^{%s}[J]" % _label(chain, j), J.matrix, note=f"{count_ops_cse(J.matrix)} ops after CSE")
+        doc.heading(f"Geometric Jacobian [V; omega] of frame {chain.frame_label(N)}, described in frame {chain.frame_label(j)}")
+        doc.equation("{}^{%s}[J]" % chain.frame_label(j), J.matrix, note=f"{count_ops_cse(J.matrix)} ops after CSE")
         C = compact_jacobian(chain)
         if C.frame != j:
-            doc.heading(f"The most compact description: frame {_label(chain, C.frame)}")
-            doc.equation("{}^{%s}[J]" % _label(chain, C.frame), C.matrix,
+            doc.heading(f"The most compact description: frame {chain.frame_label(C.frame)}")
+            doc.equation("{}^{%s}[J]" % chain.frame_label(C.frame), C.matrix,
                          note=f"{count_ops_cse(C.matrix)} ops after CSE")
         return
     if what == "singularities":
         C = compact_jacobian(chain)
         d, how = determinant(C)
         doc.heading("Singularities in the velocity domain")
-        doc.paragraph(f"From the Jacobian described in frame {_label(chain, C.frame)}: {how}.")
+        doc.paragraph(f"From the Jacobian described in frame {chain.frame_label(C.frame)}: {how}.")
         if isinstance(d, tuple):
             for k, m in enumerate(d, start=1):
                 doc.equation(r"\Delta_{%d}" % k, m)
@@ -182,21 +182,14 @@ def _jacobian_sections(doc, chain, what, frame):
         return
     f = sp.Matrix(sp.symbols("f_x f_y f_z", real=True))
     n = sp.Matrix(sp.symbols("n_x n_y n_z", real=True))
-    lab = _label(chain, j)
-    doc.heading(f"Joint torques and forces for a wrench [f; n] at the origin of frame {_label(chain, N)}, "
+    lab = chain.frame_label(j)
+    doc.heading(f"Joint torques and forces for a wrench [f; n] at the origin of frame {chain.frame_label(N)}, "
                 f"described in frame {lab}")
     tj = chain.joint_forces(f, n, frame=j, method="jacobian")
     tp = chain.joint_forces(f, n, frame=j, method="propagation")
     doc.equation(r"\tau", tj, note="tau = J^T F")
     same = trig_equal(tj, tp)
     doc.equation(r"\tau", tp, note="inward propagation" + (" (equal)" if same else " (DIFFERS)"))
-
-
-def _label(chain, i: int) -> str:
-    if i == 0:
-        return "0"
-    name = chain.links[i - 1].name
-    return name if name and name.isalnum() else str(i)
 
 
 def _note(chain, i, which):

@@ -118,11 +118,6 @@ class LinkVelocities(Sequence):
         """Velocities described in {0} (``{}^0ω_i``, ``{}^0V_i``)."""
         return self.in_frame(0)
 
-    def frame_label(self, i: int) -> str:
-        """Label of frame i in formulas: its link name (``Tool``) or its number."""
-        name = self._chain.links[i - 1].name if i > 0 else None
-        return name if name and name.isalnum() else str(i)
-
     def to_derivation(self, title: str | None = None):
         """These velocities as a :class:`symkin.Derivation` (lecture notation).
 
@@ -136,8 +131,8 @@ class LinkVelocities(Sequence):
         doc = Derivation(title or f"Link velocities of {self._chain.name}")
         j = self._described_in
         for e in self._entries[1:]:
-            lab = self.frame_label(e.frame)
-            ref = lab if j is None else self.frame_label(j) if j else "0"
+            lab = self._chain.frame_label(e.frame)
+            ref = lab if j is None else self._chain.frame_label(j) if j else "0"
             doc.equation(quantity("omega", lab, ref), e.omega)
             doc.equation(quantity("V", lab, ref), e.v)
         return doc
