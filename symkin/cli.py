@@ -57,6 +57,8 @@ def _euler_result(seq: str, frame: str, intrinsic: bool):
 
 
 def _print_euler(seq: str, frame: str, intrinsic: bool, fmt: str, out) -> None:
+    from .latex import latex as lecture_latex
+
     angles, omega, E, sing = _euler_result(seq, frame, intrinsic)
     kind = "intrinsic" if intrinsic else "extrinsic"
     sup = "s" if frame == "space" else "b"
@@ -65,7 +67,7 @@ def _print_euler(seq: str, frame: str, intrinsic: bool, fmt: str, out) -> None:
         out.write(f"% omega^{sup} for {seq.upper()} Euler angles ({kind})\n")
         out.write("\\begin{aligned}\n")
         for n, w in zip(names, omega):
-            out.write(f"  \\omega_{{{n}}}^{{{sup}}} &= {sp.latex(w)} \\\\\n")
+            out.write(f"  \\omega_{{{n}}}^{{{sup}}} &= {lecture_latex(w)} \\\\\n")
         out.write("\\end{aligned}\n")
         return
     out.write(f"omega^{sup} ({seq.upper()}, {kind}) = E q_dot:\n")
