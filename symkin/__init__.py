@@ -45,17 +45,17 @@ from .rotation import (
     skew,
     vee,
 )
-from .simplify import count_ops_cse, cse, simplify, trig_equal, trig_reduce
+from .simplification import count_ops_cse, cse, simplify, trig_equal, trig_reduce
 from .chain import Fixed, Link, Prismatic, Revolute, SerialChain
 from .propagation import FrameVelocity, LinkVelocities, link_velocities
 from . import robots
-from .latex import LectureLatexPrinter, latex
-from .latex import quantity as latex_quantity
+from .printing import LectureLatexPrinter, latex
+from .printing import quantity as latex_quantity
 from .document import Derivation
 from .numeric import NumericFunction, lambdify
 from . import parallel
 from .parallel import ClosedLoop, MechanismError
-from .jacobian import AnalyticalJacobian, Jacobian, analytical_jacobian, jacobian, singularities
+from .jacobians import AnalyticalJacobian, Jacobian, analytical_jacobian, jacobian, singularities
 from .statics import condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid
 from .singular import Singularity, singular_conditions
 

@@ -10,7 +10,7 @@ For a rotation ``R = {}^0_i[R]`` whose entries depend on coordinates
 * ``Ω_R = R Ω_L Rᵀ`` (eq. 9) and ``ω^s = R ω^b`` (eq. 10).
 
 Results are simplified as they are built: each entry is reduced to its
-normal form modulo ``sin² + cos² = 1`` (:func:`symkin.simplify.trig_reduce`),
+normal form modulo ``sin² + cos² = 1`` (:func:`symkin.simplification.trig_reduce`),
 which for Euler angles is exactly the product form the lecture prints.
 
 For Euler angles, :func:`euler_rate_matrix` gives ``E`` with ``ω = E q̇``
@@ -37,7 +37,7 @@ import sympy as sp
 
 from .coords import Coordinate, coordinates, time_derivative
 from .rotation import _ELEMENTARY, _vector3, as_matrix, check_rotation, euler_factors, skew
-from .simplify import trig_reduce
+from .simplification import trig_reduce
 from .singular import Singularity, singular_conditions
 
 __all__ = [

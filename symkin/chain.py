@@ -48,8 +48,8 @@ from .coords import Coordinate
 from .errors import DHError, FrameIndexError
 from .joints import Fixed, Joint, Link, Prismatic, Revolute, _p, _R, transform
 from .rotation import _vector3, rot_x, rot_z
-from .simplify import matmul
-from .simplify import simplify as _simplify
+from .simplification import matmul
+from .simplification import simplify as _simplify
 
 __all__ = [
     "Joint",
@@ -414,9 +414,9 @@ class SerialChain:
             self.__dict__["_velocities"] = cached
         return cached
 
-    # -- Jacobians and statics (symkin.jacobian, symkin.statics) -----------
+    # -- Jacobians and statics (symkin.jacobians, symkin.statics) -----------
     def jacobian(self, frame: int = 0, point=None, link: int | None = None):
-        """Geometric Jacobian ``[V; ω] = J q̇``; see :func:`symkin.jacobian.jacobian`.
+        """Geometric Jacobian ``[V; ω] = J q̇``; see :func:`symkin.jacobians.jacobian`.
 
         Examples
         --------
@@ -424,7 +424,7 @@ class SerialChain:
         >>> planar_3r().jacobian().det()
         l_1*l_2*sin(theta_2)
         """
-        from .jacobian import jacobian
+        from .jacobians import jacobian
 
         key = (frame, None if point is None else _vector3(point, "point"), link)
         cache = self.__dict__.setdefault("_jacobians", {})
@@ -435,13 +435,13 @@ class SerialChain:
         return cache[key]
 
     def analytical_jacobian(self, euler: str = "ZYX", frame: int = 0, intrinsic: bool = True, angles=None):
-        """Analytical Jacobian; see :func:`symkin.jacobian.analytical_jacobian`."""
-        from .jacobian import analytical_jacobian
+        """Analytical Jacobian; see :func:`symkin.jacobians.analytical_jacobian`."""
+        from .jacobians import analytical_jacobian
 
         return analytical_jacobian(self, euler, frame, intrinsic, angles)
 
     def singularities(self, rows=None):
-        """Singular set of the chain's Jacobian; see :func:`symkin.jacobian.singularities`.
+        """Singular set of the chain's Jacobian; see :func:`symkin.jacobians.singularities`.
 
         Examples
         --------
@@ -449,13 +449,13 @@ class SerialChain:
         >>> [str(s) for s in scara().singularities()]
         ['sin(theta_2) = 0  (theta_2 = 0, pi)']
         """
-        from .jacobian import singularities
+        from .jacobians import singularities
 
         return singularities(self, rows)
 
     def point_velocity(self, link: int, point=None, frame: int = 0):
-        """``[V; ω]`` of a point fixed in ``link``; see :func:`symkin.jacobian.point_velocity`."""
-        from .jacobian import point_velocity
+        """``[V; ω]`` of a point fixed in ``link``; see :func:`symkin.jacobians.point_velocity`."""
+        from .jacobians import point_velocity
 
         return point_velocity(self, link, point, frame)
 

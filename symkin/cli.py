@@ -57,7 +57,7 @@ def _euler_result(seq: str, frame: str, intrinsic: bool):
 
 
 def _print_euler(seq: str, frame: str, intrinsic: bool, fmt: str, out) -> None:
-    from .latex import latex as lecture_latex
+    from .printing import latex as lecture_latex
 
     angles, omega, E, sing = _euler_result(seq, frame, intrinsic)
     kind = "intrinsic" if intrinsic else "extrinsic"

@@ -19,7 +19,7 @@ from collections.abc import Callable
 import sympy as sp
 
 from .document import Derivation
-from .latex import LectureLatexPrinter, quantity
+from .printing import LectureLatexPrinter, quantity
 
 __all__ = ["robot_derivation", "euler_derivation", "dh_table_latex", "dh_table_text", "WHAT"]
 
@@ -151,8 +151,8 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
 
 
 def _jacobian_sections(doc, chain, what, frame):
-    from .jacobian import compact_jacobian, determinant
-    from .simplify import count_ops_cse, trig_equal
+    from .jacobians import compact_jacobian, determinant
+    from .simplification import count_ops_cse, trig_equal
 
     N = chain.n_frames
     j = 0 if frame is None else chain._check_index(frame)

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .files import write_text
-from .latex import LectureLatexPrinter, _as_printable, escape_text
+from .printing import LectureLatexPrinter, _as_printable, escape_text
 
 __all__ = ["Derivation"]
 
@@ -105,7 +105,7 @@ class Derivation:
         ----------
         lhs : str
             Trusted LaTeX for the left side, e.g. from
-            :func:`symkin.latex.quantity` (``{}^{3}\mathbf{V}_{3}``).
+            :func:`symkin.printing.quantity` (``{}^{3}\mathbf{V}_{3}``).
         rhs : sympy expression or Matrix
         note : str, optional
             A plain-text remark printed beside the equation (``eq. 14``).

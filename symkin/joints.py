@@ -28,7 +28,7 @@ import sympy as sp
 from .coords import Coordinate, time_derivative
 from .errors import DHError
 from .rotation import _vector3, rot
-from .simplify import matmul
+from .simplification import matmul
 
 __all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Link", "transform"]
 

@@ -55,9 +55,9 @@ import sympy as sp
 
 from .coords import Coordinate
 from .errors import SymkinError
-from .jacobian import _block_det, _factor
-from .simplify import is_trig_zero
-from .simplify import simplify as _simplify
+from .jacobians import _block_det, _factor
+from .simplification import is_trig_zero
+from .simplification import simplify as _simplify
 from .singular import singular_conditions
 
 __all__ = ["MechanismError", "ClosedLoop", "LoopVelocity", "TypedSingularity", "SingularityAnalysis",

@@ -12,7 +12,7 @@ frame in {i-1} and ``{}^i_{i-1}R`` its rotation,
 
 ``{}^iω_i`` and ``{}^iV_i`` are the velocities of frame i relative to {0},
 described in {i}: they are not zero. Each component is simplified as it is
-built (:func:`symkin.simplify.simplify`, grouped by joint rates), so
+built (:func:`symkin.simplification.simplify`, grouped by joint rates), so
 expressions stay compact all the way out.
 
 References
@@ -35,8 +35,8 @@ from functools import partial
 
 import sympy as sp
 
-from .simplify import matmul
-from .simplify import simplify as _simplify
+from .simplification import matmul
+from .simplification import simplify as _simplify
 
 __all__ = ["FrameVelocity", "LinkVelocities", "link_velocities"]
 
@@ -126,7 +126,7 @@ class LinkVelocities(Sequence):
         Ghosal, lecture 19, eqs. 13–18.
         """
         from .document import Derivation
-        from .latex import quantity
+        from .printing import quantity
 
         doc = Derivation(title or f"Link velocities of {self._chain.name}")
         j = self._described_in

@@ -422,7 +422,7 @@ def check_rotation(R, what: str = "matrix") -> sp.ImmutableMatrix:
     ...
     symkin.errors.NotARotationError: matrix is not a rotation: R Rᵀ differs from the identity by 3 (entry [2, 2])
     """
-    from .simplify import is_trig_zero
+    from .simplification import is_trig_zero
 
     R = as_matrix(R, (3, 3), what)
     A = _numeric_array(R) if not R.free_symbols else None

@@ -37,7 +37,7 @@ import sympy as sp
 
 from .errors import ShapeError
 from .rotation import _vector3
-from .simplify import simplify as _simplify
+from .simplification import simplify as _simplify
 
 __all__ = [
     "joint_forces",

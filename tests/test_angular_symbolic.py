@@ -18,7 +18,7 @@ from symkin import (
     point_velocity,
     time_derivative,
 )
-from symkin.simplify import trig_reduce, trig_reduce_matrix
+from symkin.simplification import trig_reduce, trig_reduce_matrix
 
 a, b, g = coordinates("alpha beta gamma")
 ad, bd, gd = dot((a, b, g))

@@ -6,7 +6,7 @@ from sympy import cos, sin
 
 import symkin
 from symkin import coordinates, dot, euler, latex, omega_body, omega_space, robots
-from symkin.latex import LectureLatexPrinter, compact_index, quantity
+from symkin.printing import LectureLatexPrinter, compact_index, quantity
 
 t1, t2, t3 = coordinates("theta_1:4")
 a, b, g = coordinates("alpha beta gamma")

@@ -36,7 +36,7 @@ from symkin.parallel import (
     stewart_gough,
     three_rpr,
 )
-from symkin.simplify import is_trig_zero, trig_equal
+from symkin.simplification import is_trig_zero, trig_equal
 
 th, ph, ps = coordinates("theta phi psi")
 a, b, c, d = sp.symbols("a b c d", positive=True)

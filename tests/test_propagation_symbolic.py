@@ -5,7 +5,7 @@ import sympy as sp
 from sympy import cos, sin
 
 from symkin import SerialChain, coordinates, dot, robots, time_derivative, omega_space
-from symkin.simplify import trig_equal, trig_reduce_matrix
+from symkin.simplification import trig_equal, trig_reduce_matrix
 
 t1, t2, t3 = coordinates("theta_1:4")
 td1, td2, td3 = dot((t1, t2, t3))

@@ -37,8 +37,8 @@ import itertools
 import sympy as sp
 
 from .rotation import _vector3
-from .simplify import matmul
-from .simplify import simplify as _simplify
+from .simplification import matmul
+from .simplification import simplify as _simplify
 from .singular import singular_conditions
 
 __all__ = ["Jacobian", "jacobian", "analytical_jacobian", "singularities", "AnalyticalJacobian"]
@@ -129,7 +129,7 @@ class Jacobian:
         return "{}^{%s}[J]" % self.frame
 
     def _repr_latex_(self) -> str:
-        from .latex import latex
+        from .printing import latex
 
         return "$$%s = %s$$" % (self._latex_name(), latex(self.matrix))
 
@@ -353,7 +353,7 @@ def determinant(J, rows=None, gram: bool = False):
     Examples
     --------
     >>> from symkin import robots
-    >>> from symkin.jacobian import determinant
+    >>> from symkin.jacobians import determinant
     >>> determinant(robots.planar_3r().jacobian())
     (l_1*l_2*sin(theta_2), 'det J of non-zero rows')
     """
@@ -373,7 +373,7 @@ def compact_jacobian(chain) -> Jacobian:
     Examples
     --------
     >>> from symkin import robots
-    >>> from symkin.jacobian import compact_jacobian
+    >>> from symkin.jacobians import compact_jacobian
     >>> J = compact_jacobian(robots.puma560())
     >>> J.frame, J.matrix[:3, 3:].is_zero_matrix
     (3, True)
@@ -463,7 +463,7 @@ def point_velocity(chain, link: int, point=None, frame: int = 0):
     Examples
     --------
     >>> from symkin import robots
-    >>> from symkin.jacobian import point_velocity
+    >>> from symkin.jacobians import point_velocity
     >>> point_velocity(robots.planar_2r(), 2, (1, 0, 0), frame=2)[:2, :].T
     Matrix([[l_1*sin(theta_2)*theta_1_dot, (l_1*cos(theta_2) + 1)*theta_1_dot + theta_2_dot]])
     """

@@ -49,7 +49,7 @@ def escape_text(s: str) -> str:
 
     Examples
     --------
-    >>> from symkin.latex import escape_text
+    >>> from symkin.printing import escape_text
     >>> escape_text("a_b & {c}")
     'a\\_b \\& \\{c\\}'
     """
@@ -96,7 +96,7 @@ def compact_index(arg) -> str | None:
     Examples
     --------
     >>> import symkin
-    >>> from symkin.latex import compact_index
+    >>> from symkin.printing import compact_index
     >>> t = symkin.coordinates("theta_1:4")
     >>> compact_index(t[0] + t[1] + t[2]), compact_index(t[0] - t[1])
     ('123', None)
@@ -304,7 +304,7 @@ def quantity(kind: str, i=None, ref=None) -> str:
 
     Examples
     --------
-    >>> from symkin.latex import quantity
+    >>> from symkin.printing import quantity
     >>> quantity("R", 3), quantity("omega", 2), quantity("V", "Tool", 0)
     ('{}^{0}_{3}[R]', '{}^{2}\\omega_{2}', '{}^{0}\\mathbf{V}_{Tool}')
     """

@@ -18,7 +18,7 @@ exactly that multilinear, product form.
 Examples
 --------
 >>> from sympy import symbols, sin, cos
->>> from symkin.simplify import trig_reduce
+>>> from symkin.simplification import trig_reduce
 >>> a, b = symbols("a b", real=True)
 >>> trig_reduce(sin(a)**2*cos(b) + cos(a)**2*cos(b))
 cos(b)
@@ -69,7 +69,7 @@ def trig_reduce(expr) -> sp.Expr:
     Examples
     --------
     >>> from sympy import symbols, sin, cos
-    >>> from symkin.simplify import trig_reduce
+    >>> from symkin.simplification import trig_reduce
     >>> x, y = symbols("x y", real=True)
     >>> trig_reduce((cos(x)*cos(y) - sin(x)*sin(y))**2 + (sin(x)*cos(y) + cos(x)*sin(y))**2)
     1
@@ -112,7 +112,7 @@ def is_trig_zero(expr) -> bool:
     Examples
     --------
     >>> from sympy import symbols, sin, cos
-    >>> from symkin.simplify import is_trig_zero
+    >>> from symkin.simplification import is_trig_zero
     >>> a, b = symbols("a b", real=True)
     >>> is_trig_zero(sin(a + b) - sin(a)*cos(b) - cos(a)*sin(b)), is_trig_zero(sin(a))
     (True, False)
@@ -129,7 +129,7 @@ def trig_equal(a, b) -> bool:
     Examples
     --------
     >>> from sympy import symbols, cos, sin, Matrix
-    >>> from symkin.simplify import trig_equal
+    >>> from symkin.simplification import trig_equal
     >>> x = symbols("x", real=True)
     >>> trig_equal(Matrix([cos(2*x)]), Matrix([cos(x)**2 - sin(x)**2]))
     True
@@ -148,7 +148,7 @@ def trig_reduce_matrix(M) -> sp.ImmutableMatrix:
     Examples
     --------
     >>> from sympy import Matrix, symbols, sin, cos
-    >>> from symkin.simplify import trig_reduce_matrix
+    >>> from symkin.simplification import trig_reduce_matrix
     >>> x = symbols("x", real=True)
     >>> trig_reduce_matrix(Matrix([[sin(x)**2 + cos(x)**2, 0]]))
     Matrix([[1, 0]])
@@ -381,7 +381,7 @@ def simplify(expr, group: str | None = "rates"):
     Examples
     --------
     >>> from symkin import coordinates, dot
-    >>> from symkin.simplify import simplify
+    >>> from symkin.simplification import simplify
     >>> from sympy import sin, cos, symbols
     >>> t2, t3 = coordinates("theta_2 theta_3")
     >>> l1, l2 = symbols("l_1 l_2", positive=True)
@@ -404,7 +404,7 @@ def cse(exprs, **kwargs):
     Examples
     --------
     >>> from sympy import sin, cos, symbols, Matrix
-    >>> from symkin.simplify import cse
+    >>> from symkin.simplification import cse
     >>> x = symbols("x")
     >>> reps, red = cse(Matrix([sin(x)*cos(x), 2*sin(x)*cos(x)]))
     >>> len(reps), red.shape
@@ -423,7 +423,7 @@ def count_ops_cse(exprs) -> int:
     Examples
     --------
     >>> from sympy import sin, symbols
-    >>> from symkin.simplify import count_ops_cse
+    >>> from symkin.simplification import count_ops_cse
     >>> x = symbols("x")
     >>> count_ops_cse([sin(x) + 1, 2*(sin(x) + 1)])  # x0 = sin(x); x0 + 1; 2*x0 + 2
     4
@@ -446,7 +446,7 @@ def matmul(A, B) -> sp.ImmutableMatrix:
     Examples
     --------
     >>> from sympy import Matrix, symbols
-    >>> from symkin.simplify import matmul
+    >>> from symkin.simplification import matmul
     >>> a, b = symbols("a b")
     >>> matmul(Matrix([[a, 0], [0, 1]]), Matrix([b, 1])).T
     Matrix([[a*b, 1]])
