@@ -27,6 +27,7 @@ from .errors import (
     AxisError,
     DHError,
     FrameIndexError,
+    MechanismError,
     NotARotationError,
     NotSkewSymmetricError,
     ShapeError,
@@ -52,12 +53,15 @@ from . import robots
 from .printing import LectureLatexPrinter, latex
 from .printing import quantity as latex_quantity
 from .document import Derivation
-from .numeric import NumericFunction, lambdify
+from .numeric import CompileError, NumericFunction, lambdify
+from .expressions import RobotFileError
 from . import parallel
-from .parallel import ClosedLoop, MechanismError
-from .jacobians import AnalyticalJacobian, Jacobian, analytical_jacobian, jacobian, singularities
-from .statics import condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid
-from .singular import Singularity, singular_conditions
+from .closedloop import ClosedLoop
+from .jacobians import TASKS, Jacobian, jacobian, singularities
+from .analytical import AnalyticalJacobian, analytical_jacobian
+from .result import FrameVector, MatrixResult
+from .statics import JointForces, condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid
+from .singular import SingularFamily, SingularSet, Singularity, never_zero, singular_conditions
 
 __version__ = "0.1.0"
 
@@ -71,9 +75,11 @@ __all__ = [
     "SerialChain", "Link", "Revolute", "Prismatic", "Fixed",
     "FrameVelocity", "LinkVelocities", "link_velocities", "robots",
     "LectureLatexPrinter", "latex", "latex_quantity", "Derivation", "lambdify", "NumericFunction",
-    "parallel", "ClosedLoop", "MechanismError",
-    "Jacobian", "AnalyticalJacobian", "jacobian", "analytical_jacobian", "singularities",
-    "joint_forces", "manipulability", "condition_number", "velocity_ellipsoid", "force_ellipsoid", "null_wrench",
+    "parallel", "ClosedLoop",
+    "Jacobian", "AnalyticalJacobian", "FrameVector", "MatrixResult", "TASKS", "jacobian", "analytical_jacobian",
+    "singularities", "SingularSet", "SingularFamily", "never_zero",
+    "JointForces", "joint_forces", "manipulability", "condition_number", "velocity_ellipsoid", "force_ellipsoid", "null_wrench",
     "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",
-    "UnknownSequenceError", "AxisError", "DHError", "FrameIndexError",
+    "UnknownSequenceError", "AxisError", "DHError", "FrameIndexError", "MechanismError", "RobotFileError",
+    "CompileError",
 ]

@@ -36,7 +36,7 @@ from collections.abc import Callable, Sequence
 import sympy as sp
 
 from .coords import Coordinate, coordinates, time_derivative
-from .rotation import _ELEMENTARY, _vector3, as_matrix, check_rotation, euler_factors, skew
+from .rotation import ELEMENTARY, as_matrix, as_vector3, check_rotation, euler_factors, skew
 from .simplification import trig_reduce
 from .singular import Singularity, singular_conditions
 
@@ -219,7 +219,7 @@ def euler_rate_matrix(seq: str, angles: Sequence | None = None, frame: str = "sp
     if frame not in ("space", "body"):
         raise ValueError(f"frame must be 'space' or 'body', not {frame!r}")
     angles = tuple(angles)
-    mats = [_ELEMENTARY[ax](ang) for ax, ang in factors]
+    mats = [ELEMENTARY[ax](ang) for ax, ang in factors]
     cols = {}
     n = len(factors)
     for k, (ax, ang) in enumerate(factors):
@@ -290,7 +290,7 @@ def point_velocity(R, p, frame: str = "space", simplify: Callable | None = trig_
     >>> point_velocity(rot_z(q), (1, 0, 0), frame="body").T
     Matrix([[0, q_dot, 0]])
     """
-    p = _vector3(p, "point")
+    p = as_vector3(p, "point")
     if frame == "space":
         R = check_rotation(R, "rotation matrix")
         v = omega_space(R, simplify).cross(R * p)

@@ -47,7 +47,7 @@ import sympy as sp
 from .coords import Coordinate
 from .errors import DHError, FrameIndexError
 from .joints import Fixed, Joint, Link, Prismatic, Revolute, _p, _R, transform
-from .rotation import _vector3, rot_x, rot_z
+from .rotation import as_vector3, rot_x, rot_z
 from .simplification import matmul
 from .simplification import simplify as _simplify
 
@@ -415,43 +415,46 @@ class SerialChain:
         return cached
 
     # -- Jacobians and statics (symkin.jacobians, symkin.statics) -----------
-    def jacobian(self, frame: int = 0, point=None, link: int | None = None):
+    def jacobian(self, frame: int = 0, point=None, link: int | None = None, task=None):
         """Geometric Jacobian ``[V; ω] = J q̇``; see :func:`symkin.jacobians.jacobian`.
 
         Examples
         --------
         >>> from symkin.robots import planar_3r
-        >>> planar_3r().jacobian().det()
-        l_1*l_2*sin(theta_2)
+        >>> J = planar_3r().jacobian()
+        >>> J.det(), J.task
+        (l_1*l_2*sin(theta_2), ('v_x', 'v_y', 'omega_z'))
         """
         from .jacobians import jacobian
 
-        key = (frame, None if point is None else _vector3(point, "point"), link)
+        key = (frame, None if point is None else as_vector3(point, "point"), link,
+               task if task is None or isinstance(task, str) else tuple(task))
         cache = self.__dict__.setdefault("_jacobians", {})
         if self.simplify is not _simplify:
-            return jacobian(self, frame, point, link, simplify=self.simplify)
+            return jacobian(self, frame, point, link, simplify=self.simplify, task=task)
         if key not in cache:
-            cache[key] = jacobian(self, frame, point, link)
+            cache[key] = jacobian(self, frame, point, link, task=task)
         return cache[key]
 
     def analytical_jacobian(self, euler: str = "ZYX", frame: int = 0, intrinsic: bool = True, angles=None):
-        """Analytical Jacobian; see :func:`symkin.jacobians.analytical_jacobian`."""
-        from .jacobians import analytical_jacobian
+        """Analytical Jacobian of the pose of {N} relative to ``frame``; see :func:`symkin.analytical.analytical_jacobian`."""
+        from .analytical import analytical_jacobian
 
         return analytical_jacobian(self, euler, frame, intrinsic, angles)
 
-    def singularities(self, rows=None):
+    def singularities(self, task=None, rows=None, gram: bool = False):
         """Singular set of the chain's Jacobian; see :func:`symkin.jacobians.singularities`.
 
         Examples
         --------
         >>> from symkin.robots import scara
-        >>> [str(s) for s in scara().singularities()]
-        ['sin(theta_2) = 0  (theta_2 = 0, pi)']
+        >>> s = scara().singularities()
+        >>> s.task, [str(c) for c in s]
+        (('v_x', 'v_y', 'v_z', 'omega_z'), ['sin(theta_2) = 0  (theta_2 = 0, pi)'])
         """
         from .jacobians import singularities
 
-        return singularities(self, rows)
+        return singularities(self, task=task, rows=rows, gram=gram)
 
     def point_velocity(self, link: int, point=None, frame: int = 0):
         """``[V; ω]`` of a point fixed in ``link``; see :func:`symkin.jacobians.point_velocity`."""

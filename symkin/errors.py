@@ -26,6 +26,7 @@ __all__ = [
     "AxisError",
     "DHError",
     "FrameIndexError",
+    "MechanismError",
 ]
 
 
@@ -59,3 +60,7 @@ class DHError(SymkinError, ValueError):
 
 class FrameIndexError(SymkinError, IndexError):
     """A frame index is out of range for a chain."""
+
+
+class MechanismError(SymkinError, ValueError):
+    """A closed-loop mechanism is ill-posed (equation count, roles, legs, platform)."""

@@ -1,4 +1,4 @@
-r"""Manipulator Jacobians: geometric (any frame, any point), analytical, singular sets.
+r"""Manipulator Jacobians: geometric (any frame, any point), task rows, singular sets.
 
 The geometric Jacobian maps joint rates to the twist ``[V; ω]`` of a point
 fixed in a link (linear rows first, as in the lecture). Its columns are read
@@ -8,9 +8,22 @@ linear in the rates, and column k holds the coefficients of ``q̇_k``, so
 ``{}^jJ = diag({}^j_NR, {}^j_NR) {}^NJ``; a point ``{}^Np`` fixed in {N}
 moves with ``V_p = V_N + ω_N × p``.
 
-``det J`` does not depend on the frame of description nor on the reference
-point (both change J by a factor of determinant one), so
-:func:`singularities` computes it where J is most compact.
+**Task rows.** A Jacobian's rows are named ``v_x v_y v_z omega_x omega_y
+omega_z``. Determinants and singular sets are of a *task*: a preset
+(``"full"``, ``"position"``, ``"orientation"``, ``"planar"`` = v_x, v_y,
+ω_z) or explicit row names. The default (:func:`default_task`) gives the
+textbook answer: the non-zero rows when there are no more of them than
+joints (planar 3R → planar rows, 6-axis arms → all rows, 7-axis arms → all
+rows by maximal minors); otherwise the position rows when there are as many
+as joints (planar 2R → v_x, v_y; RRP, RRR elbow, SCARA without roll →
+v_x, v_y, v_z); otherwise the orientation rows when there are as many
+(a spherical wrist → ω_x, ω_y, ω_z); otherwise the Gram determinant ``det(JᵀJ)`` of the
+non-zero rows. Every determinant and singular set says which rows it used.
+
+``det`` of square task rows does not depend on the frame of description
+nor on the reference point (both change J by a factor of determinant one;
+likewise every maximal minor), so :func:`singularities` computes it where J
+is most compact.
 
 References
 ----------
@@ -21,39 +34,131 @@ Examples
 --------
 >>> from symkin import robots
 >>> J = robots.planar_3r().jacobian()
->>> J.shape
-(6, 3)
+>>> J.shape, J.task
+((6, 3), ('v_x', 'v_y', 'omega_z'))
 >>> [str(s) for s in J.singularities()]
 ['sin(theta_2) = 0  (theta_2 = 0, pi)']
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from functools import partial
-
 import itertools
+from functools import partial
 
 import sympy as sp
 
-from .rotation import _vector3
+from .errors import ShapeError
+from .result import FrameVector, MatrixResult
+from .rotation import as_vector3
 from .simplification import matmul
 from .simplification import simplify as _simplify
-from .singular import singular_conditions
+from .singular import SingularSet, block_det, factor_pieces, split_factors
 
-__all__ = ["Jacobian", "jacobian", "analytical_jacobian", "singularities", "AnalyticalJacobian"]
+__all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity",
+           "ROW_NAMES", "TASKS", "task_rows", "default_task"]
 
-_ROW_NAMES = ("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z")
+#: Names of the six rows of a twist ``[V; ω]``, in order.
+ROW_NAMES = ("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z")
+
+#: Named tasks (row presets).
+TASKS = {
+    "full": ROW_NAMES,
+    "position": ROW_NAMES[:3],
+    "orientation": ROW_NAMES[3:],
+    "planar": ("v_x", "v_y", "omega_z"),
+}
 
 
-@dataclass(frozen=True, eq=False)
-class Jacobian:
-    """A Jacobian with what it refers to.
+def task_rows(task, row_names=ROW_NAMES) -> tuple:
+    """Resolve a task (preset name or row names) against the rows a matrix has.
+
+    Parameters
+    ----------
+    task : str or sequence of str
+        ``"full"``, ``"position"``, ``"orientation"``, ``"planar"``, or row
+        names such as ``("v_x", "v_y")``.
+    row_names : sequence of str
+        The rows available (in order).
+
+    Returns
+    -------
+    tuple of str
+        The task's rows, in the matrix's row order.
+
+    Raises
+    ------
+    ValueError
+        Unknown preset, unknown or repeated row name, or a row the matrix
+        does not have.
+
+    Examples
+    --------
+    >>> from symkin.jacobians import task_rows
+    >>> task_rows("planar"), task_rows(("omega_z", "v_x"))
+    (('v_x', 'v_y', 'omega_z'), ('v_x', 'omega_z'))
+    """
+    if isinstance(task, str):
+        if task not in TASKS:
+            raise ValueError(f"unknown task {task!r}; use one of {', '.join(TASKS)} or row names "
+                             f"from {', '.join(ROW_NAMES)}")
+        names = TASKS[task]
+    else:
+        names = tuple(task)
+        if not names or not all(isinstance(n, str) for n in names):
+            raise ValueError(f"a task is a preset name or a non-empty sequence of row names, not {task!r}")
+        bad = [n for n in names if n not in ROW_NAMES]
+        if bad:
+            raise ValueError(f"unknown row name {bad[0]!r}; rows are named {', '.join(ROW_NAMES)}")
+        if len(set(names)) != len(names):
+            raise ValueError(f"task {task!r} names a row twice")
+    missing = [n for n in names if n not in row_names]
+    if missing:
+        raise ValueError(f"row {missing[0]} is not among this Jacobian's rows ({', '.join(row_names)})")
+    return tuple(n for n in row_names if n in names)
+
+
+def default_task(M, row_names=ROW_NAMES) -> tuple:
+    """``(rows, reason)``: the task rows whose rank is the arm's singular set.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.jacobians import default_task
+    >>> default_task(robots.planar_2r().jacobian().matrix)
+    (('v_x', 'v_y'), 'position rows: more non-zero twist rows than joints')
+    """
+    nz = tuple(row_names[i] for i in range(M.rows) if any(e != 0 for e in M.row(i)))
+    n = M.cols
+    if len(nz) <= n:
+        return nz, "non-zero rows"
+    pos = tuple(r for r in nz if r in TASKS["position"])
+    if len(pos) == n:
+        return pos, "position rows: more non-zero twist rows than joints"
+    ori = tuple(r for r in nz if r in TASKS["orientation"])
+    if len(ori) == n:
+        return ori, "orientation rows: more non-zero twist rows than joints (a wrist)"
+    return nz, "non-zero rows (Gram determinant: fewer joints than rows, and not a positioning arm)"
+
+
+def _describe_rows(rows) -> str:
+    for name, preset in TASKS.items():
+        if tuple(rows) == preset:
+            return f"{name} rows ({', '.join(rows)})"
+    return f"rows {', '.join(rows)}"
+
+
+class Jacobian(MatrixResult):
+    r"""A geometric Jacobian: a SymPy matrix with what it refers to.
+
+    It is an ``ImmutableMatrix`` (see :mod:`symkin.result`): everything a
+    SymPy Matrix does works and gives the plain matrix's answer, except the
+    two methods redefined on purpose: ``det`` (of the task rows, for any
+    shape) and ``lambdify``.
 
     Attributes
     ----------
     matrix : ImmutableMatrix
-        6 × n, rows ``[V; ω]``.
+        The entries, rows ``row_names`` (``[V; ω]`` for a full Jacobian).
     coordinates : tuple
         The joint variables, one per column.
     frame : int
@@ -63,78 +168,131 @@ class Jacobian:
     point : ImmutableMatrix
         The point, in the coordinates of ``link``.
     chain : SerialChain or None
+    row_names : tuple of str
+        The name of each row (``v_x`` … ``omega_z``).
+    task : tuple of str
+        The rows :meth:`det` and :meth:`singularities` use by default
+        (see :func:`default_task`).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin import robots
+    >>> J = robots.planar_2r().jacobian()
+    >>> J.det(), J.task
+    (l_1*l_2*sin(theta_2), ('v_x', 'v_y'))
+    >>> (J @ sp.Matrix(J.rates()))[0]
+    -l_2*sin(theta_1 + theta_2)*theta_2_dot + (-l_1*sin(theta_1) - l_2*sin(theta_1 + theta_2))*theta_1_dot
     """
 
-    matrix: sp.ImmutableMatrix
-    coordinates: tuple
-    frame: int = 0
-    link: int = 0
-    point: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix.zeros(3, 1))
-    chain: object = None
-
-    # matrix-like conveniences
-    @property
-    def shape(self):
-        return self.matrix.shape
-
-    def __getitem__(self, key):
-        return self.matrix[key]
-
-    def __mul__(self, other):
-        return self.matrix * other
-
-    def __iter__(self):
-        return iter(self.matrix)
+    _meta = ("coordinates", "frame", "link", "point", "chain", "row_names", "task")
 
     @property
     def linear(self) -> sp.ImmutableMatrix:
-        """The 3 × n rows of ``V``."""
-        return self.matrix[:3, :]
+        """The rows of ``V`` (those of ``v_x, v_y, v_z`` present)."""
+        return self._named(("v_x", "v_y", "v_z"))
 
     @property
     def angular(self) -> sp.ImmutableMatrix:
-        """The 3 × n rows of ``ω``."""
-        return self.matrix[3:, :]
+        """The rows of ``ω`` (those of ``omega_x, omega_y, omega_z`` present)."""
+        return self._named(("omega_x", "omega_y", "omega_z"))
+
+    def _named(self, names):
+        idx = [i for i, r in enumerate(self.row_names) if r in names]
+        return self.matrix.extract(idx, list(range(self.cols)))
 
     def rates(self):
+        """The joint rates, one per column."""
         return tuple(q.rate for q in self.coordinates)
 
-    def singularities(self, rows=None, gram: bool = False):
-        """Singular set, see :func:`singularities`."""
-        return singularities(self, rows, gram)
-
-    def det(self, rows=None) -> sp.Expr:
-        """Factored determinant (of the non-zero rows, or of ``rows``)."""
-        return _determinant(self.matrix, rows)[0]
-
-    def lambdify(self, backend: str = "numpy", params=None):
-        """A fast numeric function ``f(q) -> J``; see :func:`symkin.lambdify`.
-
-        ``params`` defaults to the chain's published parameter values.
+    def rows_of(self, task) -> sp.ImmutableMatrix:
+        """The matrix of a task's rows (preset or names).
 
         Examples
         --------
         >>> from symkin import robots
-        >>> f = robots.puma560().jacobian().lambdify()
-        >>> f([0, 0, 0, 0, 0, 0]).shape
-        (6, 6)
+        >>> robots.planar_2r().jacobian().rows_of("position").shape
+        (3, 2)
         """
-        from .numeric import lambdify
+        return self._named(task_rows(task, self.row_names))
 
-        if params is None and self.chain is not None:
-            params = self.chain.parameters
-        return lambdify([self.coordinates], self.matrix, backend=backend, params=params)
+    def _task_matrix(self, task=None, rows=None):
+        if rows is not None and task is not None:
+            raise ValueError("give task= or rows=, not both")
+        if rows is not None:
+            idx = _row_indices(rows, self.rows)
+            names = tuple(self.row_names[i] for i in idx)
+            return self.matrix.extract(idx, list(range(self.cols))), names
+        names = self.task if task is None else task_rows(task, self.row_names)
+        return self._named(names), names
 
-    def _latex_name(self) -> str:
+    def determinant(self, task=None, rows=None, gram: bool = False):
+        """``(det, description)`` of the task rows; see :func:`determinant`."""
+        A, names = self._task_matrix(task, rows)
+        return _determinant(A, names, gram)
+
+    def det(self, method=None, iszerofunc=None, *, task=None, rows=None):
+        """Factored determinant of the task rows (of any J, square or not).
+
+        With ``method`` (or ``iszerofunc``) given this is SymPy's
+        ``Matrix.det`` of the whole matrix, unchanged. Otherwise the task
+        rule: ``det`` of square task rows; for a deficient task the Gram
+        determinant ``det(AᵀA)``; for a redundant task the Gram determinant
+        ``det(A Aᵀ)`` in Cauchy–Binet form (``Σ minors²``, common factors
+        pulled out). ``rows`` (indices) or ``task`` (preset or names)
+        override :attr:`task`.
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> J = robots.planar_3r().jacobian()
+        >>> J.det(), J.det(task=("v_x", "v_y", "omega_z")), J.det(rows=[0, 1, 5])
+        (l_1*l_2*sin(theta_2), l_1*l_2*sin(theta_2), l_1*l_2*sin(theta_2))
+        """
+        if method is not None or iszerofunc is not None:
+            return self.matrix.det(method=method or "bareiss", iszerofunc=iszerofunc)
+        A, names = self._task_matrix(task, rows)
+        d, _ = _determinant(A, names, gram=True)
+        return d
+
+    def singularities(self, task=None, rows=None, gram: bool = False) -> SingularSet:
+        """Singular set of the task rows, see :func:`singularities`."""
+        return singularities(self, task=task, rows=rows, gram=gram)
+
+    def _lambdify_args(self):
+        return (self.coordinates,)
+
+    def _default_params(self):
+        return None if self.chain is None else self.chain.parameters
+
+    def _latex_label(self) -> str:
         return "{}^{%s}[J]" % self.frame
 
-    def _repr_latex_(self) -> str:
-        from .printing import latex
+    def describe(self) -> str:
+        """What this Jacobian is, in words.
 
-        return "$$%s = %s$$" % (self._latex_name(), latex(self.matrix))
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> robots.puma560().jacobian(frame=3).describe()
+        'Jacobian 6x6 of the origin of frame 6, described in frame 3; task: full rows (v_x, v_y, v_z, omega_x, omega_y, omega_z)'
+        """
+        p = "the origin" if self.point.is_zero_matrix else f"point {tuple(self.point)}"
+        return (f"Jacobian {self.rows}x{self.cols} of {p} of frame {self.link}, described in frame {self.frame}; "
+                f"task: {_describe_rows(self.task)}")
 
-    def __repr__(self):
-        return f"<Jacobian {self.shape[0]}x{self.shape[1]} of frame {self.link}, described in frame {self.frame}>"
+
+def _row_indices(rows, n):
+    try:
+        idx = [int(r) for r in rows]
+    except (TypeError, ValueError):
+        raise ValueError(f"rows= takes row indices, not {rows!r}; use task= for row names") from None
+    bad = [r for r in idx if not 0 <= r < n]
+    if bad:
+        raise ShapeError(f"row index {bad[0]} out of range for a matrix with {n} rows")
+    if len(set(idx)) != len(idx):
+        raise ValueError(f"rows {rows!r} repeat a row")
+    return sorted(idx)
 
 
 def _coefficients(vec, rates):
@@ -161,7 +319,8 @@ def _coefficients(vec, rates):
     return sp.Matrix(rows)
 
 
-def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplify=_simplify) -> Jacobian:
+def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplify=_simplify,
+             task=None) -> Jacobian:
     r"""Geometric Jacobian ``[V; ω] = J q̇`` of a point fixed in a link.
 
     Parameters
@@ -178,15 +337,20 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
         Columns of joints beyond ``link`` are zero.
     simplify : callable or None
         Applied to each entry (symkin's fast simplifier by default).
+    task : str or sequence of str, optional
+        Keep only these rows (a preset such as ``"position"`` or row names);
+        default all six. The result's :attr:`Jacobian.task` is the default
+        task of the rows kept (:func:`default_task`).
 
     Returns
     -------
     Jacobian
-        6 × n, rows ``[V; ω]``, one column per joint variable.
+        6 × n (or the task's rows × n), rows ``[V; ω]``, one column per
+        joint variable.
 
     Raises
     ------
-    FrameIndexError, ShapeError
+    FrameIndexError, ShapeError, ValueError
 
     References
     ----------
@@ -201,10 +365,13 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
     Matrix([
     [-l_1*sin(theta_1) - l_2*sin(theta_1 + theta_2), -l_2*sin(theta_1 + theta_2)],
     [ l_1*cos(theta_1) + l_2*cos(theta_1 + theta_2),  l_2*cos(theta_1 + theta_2)]])
+    >>> robots.planar_2r().jacobian(task="position").shape
+    (3, 2)
     """
     N = chain.n_frames if link is None else chain._check_index(link, "link")
     j = chain._check_index(frame)
-    p = sp.ImmutableMatrix.zeros(3, 1) if point is None else _vector3(point, "point")
+    p = sp.ImmutableMatrix.zeros(3, 1) if point is None else as_vector3(point, "point")
+    names = ROW_NAMES if task is None else task_rows(task)
     vel = chain.link_velocities()[N]
     rates = chain.rates
     simp = (lambda M: M) if simplify is None else (
@@ -216,138 +383,54 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
         R = chain.rotation(N, j)
         Jv, Jw = matmul(R, Jv), matmul(R, Jw)
     M = sp.Matrix.vstack(Jv, Jw)
+    if task is not None:
+        M = M.extract([ROW_NAMES.index(r) for r in names], list(range(M.cols)))
     M = sp.ImmutableMatrix(simp(sp.ImmutableMatrix(M)))
-    return Jacobian(M, chain.coordinates, j, N, p, chain)
+    default, _ = default_task(M, names)
+    return Jacobian._result(M, coordinates=chain.coordinates, frame=j, link=N, point=p, chain=chain,
+                            row_names=names, task=default)
 
 
-def _nonzero_rows(M):
-    return [i for i in range(M.rows) if any(e != 0 for e in M.row(i))]
-
-
-def _determinant(M, rows=None, gram=False):
-    """Factored det of the chosen rows; for non-square, Gram determinant or maximal minors."""
-    M = sp.Matrix(M)
-    if rows is None:
-        rows = _nonzero_rows(M)
-        how = "non-zero rows"
-    else:
-        rows = list(rows)
-        how = "rows " + ",".join(_ROW_NAMES[r] if M.rows == 6 else str(r) for r in rows)
-    A = M.extract(rows, list(range(M.cols)))
-    if A.rows == A.cols:
-        return _factor(_block_det(A)), f"det J of {how}"
-    if A.rows < A.cols:
-        if gram:
-            return _factor(_block_det(A * A.T)), f"Gram det(J Jᵀ) of {how} (redundant)"
-        minors = tuple(_factor(_block_det(A.extract(list(range(A.rows)), list(cols))))
-                       for cols in itertools.combinations(range(A.cols), A.rows))
-        return minors, f"maximal {A.rows}x{A.rows} minors of {how} (redundant: rank is lost where all vanish)"
-    return _factor(_block_det(A.T * A)), f"Gram det(Jᵀ J) of {how} (deficient)"
-
-
-def _block_det(A):
-    """Determinant that keeps products unexpanded where the structure allows.
-
-    A zero block (a wrist centre makes J block-triangular) splits the matrix;
-    otherwise cofactor expansion along the sparsest row or column, so that a
-    row with one non-zero entry contributes that entry as a *factor*. The
-    result factors cheaply and cleanly (``a_2 (a_3 s_3 + d_4 c_3)(...)``).
-    """
-    n = A.rows
-    if n >= 4 and n % 2 == 0:
-        h = n // 2
-        if A[:h, h:].is_zero_matrix or A[h:, :h].is_zero_matrix:
-            return _block_det(A[:h, :h]) * _block_det(A[h:, h:])
-    return _sparse_det(A)
-
-
-def _sparse_det(A):
-    n = A.rows
-    if n == 1:
-        return A[0, 0]
-    if n == 2:
-        return _simplify(A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0], group=None)
-    zeros_r = [sum(1 for e in A.row(i) if e == 0) for i in range(n)]
-    zeros_c = [sum(1 for e in A.col(j) if e == 0) for j in range(n)]
-    if max(zeros_c) > max(zeros_r):
-        return _sparse_det(A.T)
-    i = max(range(n), key=lambda r: zeros_r[r])
-    terms = []
-    for j in range(n):
-        if A[i, j] == 0:
+def _gram_redundant(minors):
+    """``det(A Aᵀ) = Σ m_k²`` (Cauchy–Binet), with the factors common to all minors pulled out."""
+    common = None
+    for m in minors:
+        fs = dict(sp.factor_list(m)[1]) if m != 0 else None
+        if fs is None:
             continue
-        minor = A.extract([r for r in range(n) if r != i], [c for c in range(n) if c != j])
-        terms.append((-1) ** (i + j) * A[i, j] * _sparse_det(minor))
-    if not terms:
-        return sp.S.Zero
-    if len(terms) == 1:
-        return terms[0]
-    return _simplify(sp.Add(*terms), group=None)
+        fs = {(-f if f.could_extract_minus_sign() else f): k for f, k in fs.items()}
+        common = fs if common is None else {f: min(k, common[f]) for f, k in fs.items() if f in common}
+    common = common or {}
+    g = sp.Mul(*[f ** k for f, k in common.items()])
+    rest = sp.Add(*[sp.cancel(m / g) ** 2 for m in minors if m != 0])
+    return g ** 2 * rest
 
 
-def _factor(d):
-    """Factor a product of compact pieces piece by piece (never expand it)."""
-    d = sp.sympify(d)
-    if isinstance(d, sp.Mul):
-        return sp.Mul(*[_factor(f) for f in d.args])
-    if isinstance(d, sp.Pow):
-        return _factor(d.base) ** d.exp
-    return sp.factor(_simplify(d, group=None))
+def _determinant(A, names, gram=False):
+    """``(det, description)`` of a task matrix ``A`` with rows ``names``.
 
-
-def singularities(J, rows=None, gram: bool = False):
-    """Where a Jacobian loses rank, as simple conditions.
-
-    For square J (after dropping rows that are identically zero, e.g. the
-    out-of-plane rows of a planar arm), ``det J`` fully factored. For a
-    deficient J (fewer columns than rows) the Gram determinant
-    ``det(Jᵀ J)``. For a redundant J (more columns than rows) the maximal
-    minors (each a square determinant, cheap and factorable): a factor
-    common to all of them is a singular condition; ``gram=True`` uses
-    ``det(J Jᵀ)`` instead (exact, but large for a 7-axis arm).
-
-    Parameters
-    ----------
-    J : Jacobian, SerialChain or Matrix
-        A chain is analysed through its most compact Jacobian (frame and
-        point chosen to make J block-triangular where possible).
-    rows : sequence of int, optional
-        Task-space rows to keep (default: the non-zero ones).
-    gram : bool
-        For a redundant J, use the Gram determinant instead of minors.
-
-    Returns
-    -------
-    tuple of Singularity
-        Each factor with its condition (:func:`determinant` gives the
-        factored determinant itself).
-
-    Examples
-    --------
-    >>> from symkin import robots, singularities
-    >>> [str(s) for s in singularities(robots.puma560())]  # doctest: +NORMALIZE_WHITESPACE
-    ['a_3*sin(theta_3) + d_4*cos(theta_3) = 0',
-     'a_2*cos(theta_2) + a_3*cos(theta_2 + theta_3) - d_4*sin(theta_2 + theta_3) = 0',
-     'sin(theta_5) = 0  (theta_5 = 0, pi)']
+    Square: det. Deficient (fewer columns): Gram ``det(AᵀA)``. Redundant:
+    the tuple of factored maximal minors, or with ``gram`` the Gram
+    determinant ``det(A Aᵀ) = Σ minors²``.
     """
-    from .chain import SerialChain
+    A = sp.Matrix(A)
+    how = _describe_rows(names) if names else "no rows"
+    if A.rows == A.cols:
+        return factor_pieces(block_det(A)), f"det J of the {how}"
+    if A.rows > A.cols:
+        return factor_pieces(block_det(A.T * A)), f"Gram det(JᵀJ) of the {how} (fewer joints than rows)"
+    minors = tuple(factor_pieces(block_det(A.extract(list(range(A.rows)), list(cols))))
+                   for cols in itertools.combinations(range(A.cols), A.rows))
+    if gram:
+        return _gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {how} (redundant)"
+    return minors, (f"the {len(minors)} maximal {A.rows}x{A.rows} minors of the {how} "
+                    "(redundant: rank is lost where all vanish together)")
 
-    if isinstance(J, SerialChain):
-        J = compact_jacobian(J)
-    M = J.matrix if isinstance(J, Jacobian) else sp.Matrix(J)
-    d, _ = _determinant(M, rows, gram)
-    coords = J.coordinates if isinstance(J, Jacobian) else None
-    if isinstance(d, tuple):  # maximal minors: a factor common to all of them is singular
-        sets = [{s.factor: s for s in singular_conditions(m, coords)} for m in d]
-        common = set(sets[0]).intersection(*sets[1:]) if sets else set()
-        return tuple(sorted((sets[0][f] for f in common), key=lambda s: sp.default_sort_key(s.factor)))
-    return singular_conditions(d, coords)
 
+def determinant(J, task=None, rows=None, gram: bool = False):
+    """``(det, description)``: the factored determinant of the task rows and what was taken.
 
-def determinant(J, rows=None, gram: bool = False):
-    """``(det, description)``: the factored determinant and what was taken.
-
-    For a redundant J without ``gram``, ``det`` is the tuple of factored
+    For a redundant task without ``gram``, ``det`` is the tuple of factored
     maximal minors.
 
     Examples
@@ -355,10 +438,93 @@ def determinant(J, rows=None, gram: bool = False):
     >>> from symkin import robots
     >>> from symkin.jacobians import determinant
     >>> determinant(robots.planar_3r().jacobian())
-    (l_1*l_2*sin(theta_2), 'det J of non-zero rows')
+    (l_1*l_2*sin(theta_2), 'det J of the planar rows (v_x, v_y, omega_z)')
     """
-    M = J.matrix if isinstance(J, Jacobian) else sp.Matrix(J)
-    return _determinant(M, rows, gram)
+    J = _as_jacobian(J)
+    return J.determinant(task=task, rows=rows, gram=gram)
+
+
+def _as_jacobian(J) -> Jacobian:
+    if isinstance(J, Jacobian):
+        return J
+    if hasattr(J, "link_velocities") and hasattr(J, "coordinates"):  # a chain (no import of chain here)
+        return compact_jacobian(J)
+    try:
+        M = sp.ImmutableMatrix(J)
+    except (TypeError, ValueError, sp.SympifyError):
+        raise TypeError(f"expected a Jacobian, a chain or a matrix, not {type(J).__name__}") from None
+    names = ROW_NAMES if M.rows == 6 else tuple(f"row_{i}" for i in range(M.rows))
+    coords = tuple(sorted(M.free_symbols, key=sp.default_sort_key))
+    return Jacobian._result(M, coordinates=coords, frame=None, link=None, point=sp.ImmutableMatrix.zeros(3, 1),
+                            chain=None, row_names=names, task=default_task(M, names)[0])
+
+
+def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
+    """Where the task rows of a Jacobian lose rank, as simple conditions.
+
+    Square task rows: ``det`` fully factored, one condition per factor that
+    can vanish. Deficient (fewer joints than rows): the Gram determinant
+    ``det(JᵀJ)``. Redundant (more joints than rows): the maximal minors;
+    a factor common to all of them is a condition, and the families on
+    which they all vanish together are derived in closed form
+    (:func:`symkin.families.redundant_families`); with ``gram=True`` also
+    the Gram determinant ``Σ minors²``. Factors that can never vanish
+    (``1 + l²s²``, positive lengths) are dropped and listed in ``dropped``.
+
+    Parameters
+    ----------
+    J : Jacobian, SerialChain or Matrix
+        A chain is analysed through its most compact Jacobian (frame and
+        point chosen to make J block-triangular where possible).
+    task : str or sequence of str, optional
+        ``"full"``, ``"position"``, ``"orientation"``, ``"planar"`` or row
+        names; default :func:`default_task`.
+    rows : sequence of int, optional
+        Row indices instead of ``task``.
+    gram : bool
+        For a redundant task, also form the Gram determinant.
+
+    Returns
+    -------
+    SingularSet
+        The conditions (and families), with ``task``, ``determinant``,
+        ``dropped`` and ``description``.
+
+    Examples
+    --------
+    >>> from symkin import robots, singularities
+    >>> s = singularities(robots.puma560())
+    >>> s.task
+    ('v_x', 'v_y', 'v_z', 'omega_x', 'omega_y', 'omega_z')
+    >>> [str(c) for c in s]  # doctest: +NORMALIZE_WHITESPACE
+    ['a_3*sin(theta_3) + d_4*cos(theta_3) = 0',
+     'a_2*cos(theta_2) + a_3*cos(theta_2 + theta_3) - d_4*sin(theta_2 + theta_3) = 0',
+     'sin(theta_5) = 0  (theta_5 = 0, pi)']
+    """
+    J = _as_jacobian(J)
+    A, names = J._task_matrix(task, rows)
+    coords = J.coordinates
+    d, how = _determinant(A, names)
+    if not isinstance(d, tuple):
+        conds, dropped = split_factors(d, coords)
+        method = "det" if A.rows == A.cols else "gram"
+        return SingularSet(conds, task=names, method=method, determinant=d, dropped=dropped, description=how)
+    from .families import redundant_families
+
+    found = [split_factors(m, coords) for m in d]
+    sets = [{s.factor: s for s in c} for c, _ in found]
+    common = set(sets[0]).intersection(*sets[1:]) if sets else set()
+    conds = tuple(sorted((sets[0][f] for f in common), key=lambda s: sp.default_sort_key(s.factor)))
+    factors = {s.factor for c, _ in found for s in c}
+    kinds = None
+    if J.chain is not None:
+        kinds = {q: ("P" if J.chain.kinds[J.chain.joint_frame(q) - 1] == "P" else "R") for q in coords}
+    params = None if J.chain is None else J.chain.parameters
+    fams = redundant_families(A, coords, params, factors, kinds=kinds)
+    fams = tuple(f for f in fams if not any(c.factor in common for c in f.conditions))
+    det = _gram_redundant(d) if gram else d
+    return SingularSet(conds + fams, task=names, method="minors", determinant=det, exact=False,
+                       description=how, minors=d)
 
 
 def compact_jacobian(chain) -> Jacobian:
@@ -390,74 +556,7 @@ def compact_jacobian(chain) -> Jacobian:
     return best[1]
 
 
-@dataclass(frozen=True, eq=False)
-class AnalyticalJacobian:
-    """``[ṗ; φ̇] = J_a q̇`` with φ Euler angles of the last frame.
-
-    Attributes
-    ----------
-    matrix : ImmutableMatrix
-        6 × n, rows ``[ṗ; φ̇]``; contains the Euler angles ``angles``.
-    sequence : str
-    angles : tuple of symbols
-        The Euler angles of the end-effector orientation.
-    extra_singularities : tuple of Singularity
-        Where the Euler-rate map E is singular (J_a is undefined there even
-        when J is regular).
-    geometric : Jacobian
-    """
-
-    matrix: sp.ImmutableMatrix
-    sequence: str
-    angles: tuple
-    extra_singularities: tuple
-    geometric: Jacobian
-
-
-def analytical_jacobian(chain, euler: str = "ZYX", frame: int = 0, intrinsic: bool = True,
-                        angles=None) -> AnalyticalJacobian:
-    """Analytical Jacobian: position and Euler-angle rates, symbolically.
-
-    ``J_a = diag(I, E⁻¹) J`` with ``ω^s = E(φ) φ̇`` from
-    :func:`symkin.euler_rate_matrix`; ``E⁻¹ = adj(E) / det E``.
-
-    Parameters
-    ----------
-    chain : SerialChain
-    euler : str
-        One of the twelve sequences.
-    frame : int
-        Frame in which position and orientation are measured.
-    angles : sequence of 3 symbols, optional
-        Names of the Euler angles (default ``phi_1, phi_2, phi_3``).
-
-    Examples
-    --------
-    >>> from symkin import robots
-    >>> Ja = robots.planar_3r().analytical_jacobian("ZYX")
-    >>> Ja.matrix[3, :]
-    Matrix([[1, 1, 1]])
-    >>> [str(s) for s in Ja.extra_singularities]
-    ['cos(phi_2) = 0  (phi_2 = -pi/2, pi/2)']
-    """
-    from .angular import euler_rate_matrix, euler_singularities
-    from .rotation import parse_sequence
-
-    seq = "".join(parse_sequence(euler))
-    if angles is None:
-        angles = sp.symbols("phi_1:4", real=True)
-    J = jacobian(chain, frame=frame)
-    E = sp.Matrix(euler_rate_matrix(seq, angles, "space", intrinsic))
-    detE = _simplify(E.det(method="berkowitz"), group=None)
-    Einv = (E.adjugate() / detE).applyfunc(lambda e: sp.factor_terms(_simplify(sp.together(e) * detE, group=None)) / detE)
-    top = J.matrix[:3, :]
-    bottom = Einv * J.matrix[3:, :]
-    M = sp.Matrix.vstack(top, bottom.applyfunc(lambda e: sp.factor_terms(sp.cancel(e))))
-    return AnalyticalJacobian(sp.ImmutableMatrix(M), seq, tuple(angles),
-                              euler_singularities(seq, angles, intrinsic), J)
-
-
-def point_velocity(chain, link: int, point=None, frame: int = 0):
+def point_velocity(chain, link: int, point=None, frame: int = 0) -> FrameVector:
     """``[V; ω]`` of a point fixed in a link, described in ``frame``.
 
     Examples
@@ -469,4 +568,5 @@ def point_velocity(chain, link: int, point=None, frame: int = 0):
     """
     J = jacobian(chain, frame=frame, point=point, link=link)
     tw = J.matrix * sp.Matrix(chain.rates)
-    return sp.ImmutableMatrix(_simplify(sp.ImmutableMatrix(tw)))
+    return FrameVector._result(_simplify(sp.ImmutableMatrix(tw)), quantity="twist", frame=J.link,
+                               described_in=J.frame, chain=chain, point=J.point)

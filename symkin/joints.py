@@ -27,7 +27,7 @@ import sympy as sp
 
 from .coords import Coordinate, time_derivative
 from .errors import DHError
-from .rotation import _vector3, rot
+from .rotation import as_vector3, rot
 from .simplification import matmul
 
 __all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Link", "transform"]
@@ -45,7 +45,7 @@ def transform(R=None, p=None) -> sp.ImmutableMatrix:
     Matrix([[1, 2, 3]])
     """
     R = sp.eye(3) if R is None else sp.Matrix(R)
-    p = sp.zeros(3, 1) if p is None else sp.Matrix(_vector3(p, "translation"))
+    p = sp.zeros(3, 1) if p is None else sp.Matrix(as_vector3(p, "translation"))
     T = sp.eye(4)
     T[:3, :3] = R
     T[:3, 3] = p
@@ -83,7 +83,7 @@ class Joint:
 
 
 def _unit_axis(axis) -> sp.ImmutableMatrix:
-    k = _vector3(axis, "joint axis")
+    k = as_vector3(axis, "joint axis")
     n2 = sum((e**2 for e in k), sp.S.Zero)
     if n2.is_number and n2 == 0:
         raise DHError(f"joint axis has zero length: {tuple(k)}")

@@ -20,7 +20,7 @@ Layout::
 A spatial platform adds ``twist = [[...], ...]``: the rows of ``∂F/∂t``
 with respect to its twist ``t = [v; ω]``.
 
-Equations use the grammar of :func:`symkin.robotfile.parse_expr` plus
+Equations use the grammar of :func:`symkin.expressions.parse_expr` plus
 ``sin``, ``cos``, ``sqrt`` and whole-number powers; nothing is evaluated.
 
 Examples
@@ -40,7 +40,16 @@ import re
 import sympy as sp
 
 from .coords import Coordinate
-from .robotfile import FUNCTIONS, RobotFileError, _NAME, _expr_text, _expr_text_any, _load_toml, _names, parse_expr
+from .expressions import (
+    FUNCTIONS,
+    NAME_PATTERN,
+    RobotFileError,
+    expr_text,
+    expr_text_any,
+    load_toml,
+    name_list,
+    parse_expr,
+)
 
 __all__ = ["from_toml", "to_toml"]
 
@@ -60,11 +69,11 @@ def from_toml(source, name: str | None = None):
     from .parallel import ClosedLoop
 
     where = name or "mechanism file"
-    data = _load_toml(source, where, _KEYS)
+    data = load_toml(source, where, _KEYS)
     if data.get("kind") != "closed-loop":
         raise RobotFileError(f"{where}: kind must be \"closed-loop\"")
-    roles = {r: _names(data, r, where) for r in ("actuated", "passive", "output")}
-    positive = set(_names(data, "positive", where))
+    roles = {r: name_list(data, r, where) for r in ("actuated", "passive", "output")}
+    positive = set(name_list(data, "positive", where))
     coords = {}
     for r, names in roles.items():
         for n in names:
@@ -80,7 +89,7 @@ def from_toml(source, name: str | None = None):
     for e in eqs:
         names_used |= set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", e))
     for n in names_used - set(coords) - set(FUNCTIONS) - {"pi"}:
-        if _NAME.match(n):
+        if NAME_PATTERN.match(n):
             symbols[n] = sp.Symbol(n, positive=True) if n in positive else sp.Symbol(n, real=True)
     equations = [parse_expr(e, symbols, f"{where}: equation {i}", functions=FUNCTIONS)
                  for i, e in enumerate(eqs, start=1)]
@@ -123,19 +132,19 @@ def to_toml(mech) -> str:
              f"passive = {names(mech.passive)}", f"output = {names(mech.output)}",
              f"positive = {names(s.name for s in params if s.is_positive)}", "equations = ["]
     for e in mech.equations:
-        lines.append(f'    "{_expr_text_any(e)}",')
+        lines.append(f'    "{expr_text_any(e)}",')
     lines.append("]")
     if getattr(mech, "twist", None) is not None:
         lines.append("twist = [")
         for i in range(mech.twist.rows):
-            lines.append("    [" + ", ".join(f'"{_expr_text_any(e)}"' for e in mech.twist.row(i)) + "],")
+            lines.append("    [" + ", ".join(f'"{expr_text_any(e)}"' for e in mech.twist.row(i)) + "],")
         lines.append("]")
     if mech.parameters:
         lines += ["", "[values]"]
         for k in sorted(mech.parameters, key=lambda s: s.name):
             v = sp.sympify(mech.parameters[k])
             # a float is written as its shortest repr and read back as that exact decimal
-            lines.append(f'{k.name} = "{repr(float(v)) if v.is_Float else _expr_text(v)}"')
+            lines.append(f'{k.name} = "{repr(float(v)) if v.is_Float else expr_text(v)}"')
     if getattr(mech, "readings", None):
         lines += ["", "[readings]"]
         for k, v in mech.readings.items():

@@ -1,6 +1,6 @@
 r"""The parallel-mechanism catalogue: four-bar, 5-bar RRRRR, 3-RPR, 6-6 Stewart–Gough.
 
-Each constructor returns a :class:`symkin.parallel.ClosedLoop` with symbolic
+Each constructor returns a :class:`symkin.closedloop.ClosedLoop` with symbolic
 dimensions (positive symbols) and illustrative numeric values in
 ``parameters`` (``numeric=True`` substitutes them).
 
@@ -24,10 +24,12 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from .coords import Coordinate, coordinates
-from .parallel import WHAT, ClosedLoop, MechanismError, _coords, _s, platform_twist_jacobian
+from .closedloop import ClosedLoop
+from .coords import coordinates
+from .errors import MechanismError
+from .legs import platform_twist_jacobian
 
-__all__ = ["four_bar", "five_bar", "three_rpr", "stewart_gough", "five_bar_ik", "CATALOGUE", "get", "derivation"]
+__all__ = ["four_bar", "five_bar", "three_rpr", "stewart_gough", "five_bar_ik", "CATALOGUE", "get"]
 
 
 def _finish(mech: ClosedLoop, numeric: bool) -> ClosedLoop:
@@ -245,134 +247,3 @@ def get(name: str):
     if key not in CATALOGUE:
         raise KeyError(f"unknown mechanism {name!r}; the catalogue has {', '.join(sorted(CATALOGUE))}")
     return CATALOGUE[key]
-
-
-# ---------------------------------------------------------------------------
-# Legs
-# ---------------------------------------------------------------------------
-
-def _legs_loop(cls, legs, platform_points, position, actuated, orientation, euler, bases, name, parameters,
-               readings):
-    """The body of :meth:`ClosedLoop.from_legs`."""
-    from .chain import SerialChain, transform
-    from .rotation import euler as _euler
-    from .rotation import rot_z
-
-    legs, pts = list(legs), [sp.Matrix(b) for b in platform_points]
-    if not legs:
-        raise MechanismError("from_legs needs at least one leg")
-    if len(pts) != len(legs):
-        raise MechanismError(f"{len(legs)} legs but {len(pts)} platform points: each leg must meet one point")
-    dim = pts[0].rows
-    if dim not in (2, 3) or any(b.shape != (dim, 1) for b in pts):
-        raise MechanismError("platform points must all be 2-vectors (planar) or all 3-vectors (spatial)")
-    p = _coords(position, "position")
-    if len(p) != dim:
-        raise MechanismError(f"a {'planar' if dim == 2 else 'spatial'} platform needs {dim} position coordinates")
-    ori = _coords(orientation, "orientation")
-    if dim == 2 and len(ori) not in (0, 1) or dim == 3 and len(ori) not in (0, 3):
-        raise MechanismError(f"orientation must be {'() or one angle' if dim == 2 else '() or three Euler angles'}")
-    if not ori:
-        R = sp.eye(3)
-    else:
-        R = sp.Matrix(rot_z(ori[0]) if dim == 2 else _euler(euler, ori))
-    bases = [None] * len(legs) if bases is None else list(bases)
-    if len(bases) != len(legs):
-        raise MechanismError(f"{len(bases)} bases for {len(legs)} legs")
-    eqs, owner, placeholders, body = [], {}, [], []
-    for i, (leg, b, T) in enumerate(zip(legs, pts, bases), start=1):
-        if not isinstance(leg, SerialChain):
-            raise MechanismError(f"leg {i} is a {type(leg).__name__}, not a SerialChain")
-        for q in leg.coordinates:
-            if q in owner:
-                raise MechanismError(f"coordinate {q} is in legs {owner[q]} and {i}; each joint belongs to one leg")
-            owner[q] = i
-        if T is None:
-            T = sp.eye(4)
-        else:
-            T = sp.Matrix(T)
-            if T.shape != (4, 4):
-                T = sp.Matrix(transform(p=list(T) + [0] * (3 - len(T))))
-        tip = (T * sp.Matrix.vstack(sp.Matrix(leg.origin(leg.n_frames)), sp.Matrix([1])))[:3, :]
-        tip = tip.applyfunc(_s)
-        b3 = sp.Matrix(list(b) + [0] * (3 - dim))
-        if dim == 2 and tip[2] != 0:
-            raise MechanismError(f"leg {i}'s tip leaves the plane z = 0 ({tip[2]} ≠ 0): it cannot meet "
-                                 "a planar platform point")
-        if not tip.atoms(Coordinate):
-            raise MechanismError(f"leg {i} has no joint that moves its tip: it does not reach the platform")
-        P = sp.Matrix(sp.symbols(f"_P{i}x _P{i}y _P{i}z", real=True))
-        placeholders.append(P)
-        body.append(b3)
-        eqs += list(tip[:dim, :] - P[:dim, :])
-    roles = set(p) | set(ori)
-    both = [q for q in owner if q in roles]
-    if both:
-        raise MechanismError(f"coordinate {both[0]} is both a leg joint and a platform coordinate")
-    act = _coords(actuated, "actuated")
-    for q in act:
-        if q not in owner:
-            raise MechanismError(f"actuated variable {q} is not a joint of any leg")
-    passive = tuple(q for leg in legs for q in leg.coordinates if q not in act)
-    pvec = sp.Matrix(list(p) + [0] * (3 - dim))
-    rep = {}
-    for P, b3 in zip(placeholders, body):
-        r = R * b3
-        rep.update({P[k]: _s(pvec[k] + r[k]) for k in range(3)})
-    F = sp.Matrix(eqs)
-    tw = None
-    if dim == 3 and ori:
-        tw = platform_twist_jacobian(F, placeholders, pvec, R, body)
-    return cls(F.xreplace(rep).applyfunc(_s), act, passive, p + ori, name,
-               dict(parameters or {}), dict(readings or {}), tw)
-
-
-# ---------------------------------------------------------------------------
-# Documents
-# ---------------------------------------------------------------------------
-
-def derivation(mech: ClosedLoop, what: str = "jacobian"):
-    r"""A :class:`symkin.Derivation` of a mechanism (what ``symkin derive stewart --what jacobian`` prints).
-
-    ``what``: ``"constraints"`` (F = 0 and its partial derivatives),
-    ``"jacobian"`` (``J_x``, ``J_θ`` after elimination), ``"singularities"``
-    (determinants and types I–III) or ``"all"``.
-    """
-    from .document import Derivation
-
-    if what not in WHAT:
-        raise ValueError(f"what must be one of {', '.join(WHAT)}, not {what!r}")
-    if not isinstance(mech, ClosedLoop):
-        raise TypeError(f"derivation() takes a ClosedLoop, not {type(mech).__name__}")
-    doc = Derivation(f"{mech.name}: loop-closure velocity analysis")
-    Jx, Jt, Jp = mech.constraint_jacobians()
-    xname = r"\mathbf{t}" if mech.twist is not None else r"\mathbf{x}"
-    if what in ("constraints", "all"):
-        doc.heading("Loop-closure equations")
-        doc.paragraph(f"Actuated: {', '.join(map(str, mech.actuated))}; passive: "
-                      f"{', '.join(map(str, mech.passive)) or 'none'}; output: {', '.join(map(str, mech.output))}.")
-        doc.equation(r"\mathbf{F}(\theta, \phi, \mathbf{x})", mech.equations, note="= 0")
-        doc.equation(r"\partial \mathbf{F} / \partial " + xname, Jx)
-        doc.equation(r"\partial \mathbf{F} / \partial \theta", Jt)
-        if mech.passive:
-            doc.equation(r"\partial \mathbf{F} / \partial \phi", Jp)
-    v = mech.velocity()
-    if what in ("jacobian", "all"):
-        doc.heading("Velocity: [J_x] x_dot + [J_theta] theta_dot = 0")
-        if mech.passive:
-            doc.paragraph("Passive rates eliminated with N, N [J_phi] = 0.")
-            doc.equation(r"[N]", v.elimination)
-        doc.equation(r"[J_{x}]", v.J_x, note="w.r.t. the platform twist [v; omega]" if mech.twist is not None else None)
-        doc.equation(r"[J_{\theta}]", v.J_theta)
-        doc.equation(r"[J_{x}] \dot{" + xname + r"} + [J_{\theta}] \dot{\theta}", v.relation(), note="= 0")
-    if what in ("singularities", "all"):
-        s = mech.singularities()
-        doc.heading("Singularities (Gosselin-Angeles)")
-        doc.equation(r"\det [J_{\theta}]", s.det_I, note="type I where zero")
-        if s.det_II is not None:
-            doc.equation(r"\det [J_{x}]", s.det_II, note="type II where zero")
-        else:
-            doc.paragraph("det J_x is not expanded symbolically; evaluate it numerically (det_function('II')).")
-        for t in s:
-            doc.paragraph(str(t) + (f" -- {t.reading}" if t.reading else ""))
-    return doc

@@ -30,11 +30,12 @@ Matrix([[l_1*sin(theta_2)*theta_1_dot, l_1*cos(theta_2)*theta_1_dot, 0]])
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import partial
 
 import sympy as sp
 
+from .result import FrameVector
 from .simplification import matmul
 from .simplification import simplify as _simplify
 
@@ -61,11 +62,19 @@ class FrameVelocity:
     omega: sp.ImmutableMatrix
     v: sp.ImmutableMatrix
     described_in: int
+    chain: object = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self):
+        for name in ("omega", "v"):
+            object.__setattr__(self, name, FrameVector._result(
+                getattr(self, name), quantity="V" if name == "v" else "omega", frame=self.frame,
+                described_in=self.described_in, chain=self.chain, point=None))
 
     @property
-    def twist(self) -> sp.ImmutableMatrix:
+    def twist(self) -> FrameVector:
         """``[V; ω]`` (6×1), linear first as in the lecture."""
-        return sp.ImmutableMatrix.vstack(self.v, self.omega)
+        return FrameVector._result(sp.ImmutableMatrix.vstack(self.v.matrix, self.omega.matrix), quantity="twist",
+                                   frame=self.frame, described_in=self.described_in, chain=self.chain, point=None)
 
 
 class LinkVelocities(Sequence):
@@ -111,7 +120,7 @@ class LinkVelocities(Sequence):
             v = matmul(R, e.v)
             if simp is not None:
                 w, v = simp(w), simp(v)
-            out.append(FrameVelocity(e.frame, sp.ImmutableMatrix(w), sp.ImmutableMatrix(v), j))
+            out.append(FrameVelocity(e.frame, sp.ImmutableMatrix(w), sp.ImmutableMatrix(v), j, self._chain))
         return LinkVelocities(self._chain, out, j, self._simplify)
 
     def base(self) -> "LinkVelocities":
@@ -185,7 +194,7 @@ def link_velocities(chain, simplify: Callable | None = _simplify, progress: Call
         simp = simplify
     zero = sp.ImmutableMatrix.zeros(3, 1)
     w, v = zero, zero
-    entries = [FrameVelocity(0, zero, zero, 0)]
+    entries = [FrameVelocity(0, zero, zero, 0, chain)]
     for i, link in enumerate(chain.links, start=1):
         RA, pA = link.pre[:3, :3], link.pre[:3, 3]
         M = link.joint.motion()
@@ -202,7 +211,7 @@ def link_velocities(chain, simplify: Callable | None = _simplify, progress: Call
         if simp is not None:
             w, v = simp(sp.ImmutableMatrix(w)), simp(sp.ImmutableMatrix(v))
         w, v = sp.ImmutableMatrix(w), sp.ImmutableMatrix(v)
-        entries.append(FrameVelocity(i, w, v, i))
+        entries.append(FrameVelocity(i, w, v, i, chain))
         if progress is not None:
             progress(i, chain.n_frames)
     return LinkVelocities(chain, entries, None, simplify)

@@ -1,12 +1,12 @@
 r"""Robot files: DH tables in TOML, serial chains from URDF. Data, never code.
 
-A robot file is parsed by a small grammar -- numbers, ``pi``, names,
-``+ - * /`` and parentheses -- into SymPy objects built directly; no
-``eval``, ``exec`` or ``sympify`` ever sees the file's text. Files larger
-than :data:`MAX_FILE_BYTES`, expressions longer than :data:`MAX_EXPR_CHARS`
-or nested deeper than :data:`MAX_DEPTH`, XML with a DTD or entities,
-unknown keys, and chains that are not serial are refused with a
-:class:`RobotFileError` that names the problem.
+A robot file is parsed by a small grammar (:mod:`symkin.expressions`) --
+numbers, ``pi``, names, ``+ - * /`` and parentheses -- into SymPy objects
+built directly; no ``eval``, ``exec`` or ``sympify`` ever sees the file's
+text. Files larger than :data:`MAX_FILE_BYTES`, expressions longer than
+:data:`MAX_EXPR_CHARS` or nested deeper than :data:`MAX_DEPTH`, XML with a
+DTD or entities, unknown keys, and chains that are not serial are refused
+with a :class:`RobotFileError` that names the problem.
 
 TOML layout::
 
@@ -42,240 +42,44 @@ from __future__ import annotations
 
 import os
 import re
-import tomllib
 import xml.etree.ElementTree as ET
-from collections.abc import Mapping
 
 import sympy as sp
 
 from .chain import Fixed, Link, Prismatic, Revolute, SerialChain, transform
 from .coords import Coordinate
-from .errors import DHError, SymkinError
+from .errors import DHError
+from .expressions import (
+    FUNCTIONS,  # noqa: F401  (re-exported)
+    MAX_DEPTH,
+    MAX_EXPR_CHARS,
+    MAX_FILE_BYTES,
+    MAX_POWER,  # noqa: F401  (re-exported)
+    NAME_PATTERN,
+    RobotFileError,
+    expr_text,
+    load_toml,
+    name_list,
+    parse_expr,
+    read_text,
+    tokenize,
+)
 from .rotation import rot_x, rot_y, rot_z
 
 __all__ = ["RobotFileError", "parse_expr", "from_toml", "to_toml", "load", "from_urdf",
            "MAX_FILE_BYTES", "MAX_EXPR_CHARS", "MAX_DEPTH"]
 
-#: Largest robot file read (bytes).
-MAX_FILE_BYTES = 1_000_000
-#: Longest expression in a file (characters).
-MAX_EXPR_CHARS = 500
-#: Deepest parenthesis nesting in an expression.
-MAX_DEPTH = 32
+# The grammar, its limits and RobotFileError live in symkin.expressions (shared with
+# symkin.mechanismfile); they are imported here so ``symkin.robotfile.parse_expr``,
+# ``RobotFileError``, ``FUNCTIONS``, ``MAX_POWER`` and the MAX_* limits keep working.
 
 _TOP_KEYS = {"name", "convention", "variables", "positive", "values", "rows"}
 _ROW_KEYS = {"alpha", "a", "d", "theta", "joint", "name"}
-_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
-
-
-class RobotFileError(SymkinError, ValueError):
-    """A robot file is malformed, hostile, or describes no serial chain."""
-
-
-# ---------------------------------------------------------------------------
-# The expression grammar
-# ---------------------------------------------------------------------------
-
-_TOKEN = re.compile(r"\s*(?:(\d+\.\d*|\.\d+|\d+)([eE][+-]?\d+)?|([A-Za-z_][A-Za-z0-9_]*)|(\*\*|.))")
-
-#: Functions a mechanism file's equations may call (robot files call none).
-FUNCTIONS = {"sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
-#: Largest integer power in an equation.
-MAX_POWER = 8
-
-
-def _tokens(text: str):
-    pos = 0
-    out = []
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if m is None or m.end() == pos:
-            break
-        num, exp, name, other = m.groups()
-        if num is not None:
-            out.append(("num", num + (exp or "")))
-        elif name is not None:
-            out.append(("name", name))
-        elif other is not None:
-            if other.isspace():
-                pass
-            elif other in ("+", "-", "*", "/", "(", ")", "**"):
-                out.append(("op", other))
-            else:
-                raise RobotFileError(f"unexpected character {other!r} in expression {text!r}")
-        pos = m.end()
-    return out
-
-
-def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
-               functions: Mapping | None = None) -> sp.Expr:
-    """Parse a number or expression of a robot file into SymPy, safely.
-
-    Grammar: ``expr := term (('+'|'-') term)*``, ``term := factor (('*'|'/')
-    factor)*``, ``factor := ('+'|'-') factor | number | 'pi' | name |
-    '(' expr ')'``. Decimal numbers become exact rationals. A name is looked
-    up in ``symbols``; unknown names are an error (so a file cannot conjure
-    a function such as ``__import__``). With ``functions`` (for the
-    equations of mechanism files: :data:`FUNCTIONS`), those calls and
-    integer powers ``x**n`` (n ≤ :data:`MAX_POWER`) are allowed too.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from symkin.robotfile import parse_expr
-    >>> q = sp.Symbol("q")
-    >>> parse_expr("-pi/2 + 0.5*q", {"q": q})
-    q/2 - pi/2
-    >>> parse_expr("__import__('os')")
-    Traceback (most recent call last):
-    ...
-    symkin.robotfile.RobotFileError: expression: unexpected character "'" in expression "__import__('os')"
-    """
-    symbols = dict(symbols or {})
-    if isinstance(text, bool):
-        raise RobotFileError(f"{where}: {text!r} is not a number or expression")
-    if isinstance(text, int):
-        return sp.Integer(text)
-    if isinstance(text, float):
-        if text != text or text in (float("inf"), float("-inf")):
-            raise RobotFileError(f"{where}: {text!r} is not a finite number")
-        return sp.Rational(repr(text))
-    if not isinstance(text, str):
-        raise RobotFileError(f"{where}: expected a number or a string expression, got {type(text).__name__}")
-    if len(text) > MAX_EXPR_CHARS:
-        raise RobotFileError(f"{where}: expression longer than {MAX_EXPR_CHARS} characters")
-    try:
-        toks = _tokens(text)
-    except RobotFileError as exc:
-        raise RobotFileError(f"{where}: {exc}") from None
-    if not toks:
-        raise RobotFileError(f"{where}: empty expression")
-    pos = 0
-
-    def peek():
-        return toks[pos] if pos < len(toks) else (None, None)
-
-    def take():
-        nonlocal pos
-        t = peek()
-        pos += 1
-        return t
-
-    def expr(depth):
-        if depth > MAX_DEPTH:
-            raise RobotFileError(f"{where}: expression nested deeper than {MAX_DEPTH}")
-        value = term(depth)
-        while peek() in (("op", "+"), ("op", "-")):
-            op = take()[1]
-            rhs = term(depth)
-            value = value + rhs if op == "+" else value - rhs
-        return value
-
-    def term(depth):
-        value = factor(depth)
-        while peek() in (("op", "*"), ("op", "/")):
-            op = take()[1]
-            rhs = factor(depth)
-            if op == "/" and rhs == 0:
-                raise RobotFileError(f"{where}: division by zero in {text!r}")
-            value = value * rhs if op == "*" else value / rhs
-        return value
-
-    def factor(depth):
-        if peek() in (("op", "+"), ("op", "-")):
-            val = take()[1]
-            f = factor(depth + 1)
-            return f if val == "+" else -f
-        base = atom(depth)
-        if peek() == ("op", "**"):
-            if not functions:
-                raise RobotFileError(f"{where}: powers are not allowed here ({text!r})")
-            take()
-            kind, val = take()
-            if kind != "num" or not val.isdigit() or int(val) > MAX_POWER:
-                raise RobotFileError(f"{where}: a power must be a whole number up to {MAX_POWER}, in {text!r}")
-            return base ** int(val)
-        return base
-
-    def atom(depth):
-        kind, val = take()
-        if kind == "num":
-            return sp.Rational(val)
-        if kind == "name":
-            if peek() == ("op", "("):
-                if not functions or val not in functions:
-                    raise RobotFileError(f"{where}: function calls are not allowed ({val}(...))")
-                take()
-                inner = expr(depth + 1)
-                if take() != ("op", ")"):
-                    raise RobotFileError(f"{where}: missing ')' in {text!r}")
-                return functions[val](inner)
-            if val == "pi":
-                return sp.pi
-            if val not in symbols:
-                raise RobotFileError(f"{where}: unknown name {val!r} (declare joint variables under 'variables')")
-            return symbols[val]
-        if kind == "op" and val == "(":
-            inner = expr(depth + 1)
-            if take() != ("op", ")"):
-                raise RobotFileError(f"{where}: missing ')' in {text!r}")
-            return inner
-        raise RobotFileError(f"{where}: unexpected {val!r} in {text!r}" if val else f"{where}: incomplete {text!r}")
-
-    result = expr(0)
-    if pos != len(toks):
-        raise RobotFileError(f"{where}: unexpected {toks[pos][1]!r} in {text!r}")
-    return result
 
 
 # ---------------------------------------------------------------------------
 # TOML
 # ---------------------------------------------------------------------------
-
-def _read_text(source) -> str:
-    """Text of a path or a string, refusing anything too large."""
-    if isinstance(source, (bytes, bytearray)):
-        if len(source) > MAX_FILE_BYTES:
-            raise RobotFileError(f"robot file larger than {MAX_FILE_BYTES} bytes")
-        return bytes(source).decode("utf-8", errors="strict")
-    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source and os.path.exists(source)):
-        path = os.fspath(source)
-        size = os.path.getsize(path)
-        if size > MAX_FILE_BYTES:
-            raise RobotFileError(f"{path}: {size} bytes, larger than the {MAX_FILE_BYTES}-byte limit")
-        try:
-            with open(path, "rb") as fh:
-                return fh.read(MAX_FILE_BYTES + 1).decode("utf-8")
-        except UnicodeDecodeError:
-            raise RobotFileError(f"{path}: not UTF-8 text") from None
-    if isinstance(source, str):
-        if len(source.encode()) > MAX_FILE_BYTES:
-            raise RobotFileError(f"robot file larger than {MAX_FILE_BYTES} bytes")
-        return source
-    raise RobotFileError(f"cannot read a robot file from a {type(source).__name__}")
-
-
-def _names(data, key, where):
-    v = data.get(key, [])
-    if not isinstance(v, list) or not all(isinstance(x, str) for x in v):
-        raise RobotFileError(f"{where}: '{key}' must be a list of names")
-    for x in v:
-        if not _NAME.match(x) or x == "pi":
-            raise RobotFileError(f"{where}: {x!r} is not a valid name")
-    return v
-
-
-def _load_toml(source, where: str, allowed) -> dict:
-    """The TOML table of a file or text, with its top-level keys checked."""
-    try:
-        data = tomllib.loads(_read_text(source))
-    except tomllib.TOMLDecodeError as exc:
-        raise RobotFileError(f"{where}: not valid TOML: {exc}") from None
-    unknown = sorted(set(data) - set(allowed))
-    if unknown:
-        raise RobotFileError(f"{where}: unknown key {unknown[0]!r}; allowed keys are {', '.join(sorted(allowed))}")
-    return data
-
 
 def from_toml(source, name: str | None = None) -> SerialChain:
     """Read a chain from TOML text or a ``.toml`` path (see module docstring).
@@ -286,9 +90,9 @@ def from_toml(source, name: str | None = None) -> SerialChain:
         For unknown keys, bad expressions, undeclared names, size limits.
     """
     where = name or "robot file"
-    data = _load_toml(source, where, _TOP_KEYS)
-    variables = _names(data, "variables", where)
-    positive = set(_names(data, "positive", where))
+    data = load_toml(source, where, _TOP_KEYS)
+    variables = name_list(data, "variables", where)
+    positive = set(name_list(data, "positive", where))
     rows = data.get("rows")
     if not isinstance(rows, list) or not rows or not all(isinstance(r, dict) for r in rows):
         raise RobotFileError(f"{where}: needs a non-empty array of tables [[rows]]")
@@ -304,12 +108,12 @@ def from_toml(source, name: str | None = None) -> SerialChain:
         for k, v in r.items():
             if isinstance(v, str) and k in ("alpha", "a", "d", "theta"):
                 try:
-                    toks = _tokens(v) if len(v) <= MAX_EXPR_CHARS else []
+                    toks = tokenize(v) if len(v) <= MAX_EXPR_CHARS else []
                 except RobotFileError:
                     toks = []  # parse_expr reports it below, with the row
                 for kind, tok in toks:
                     if kind == "name" and tok != "pi" and tok not in symbols:
-                        if not _NAME.match(tok):
+                        if not NAME_PATTERN.match(tok):
                             raise RobotFileError(f"{where}: {tok!r} is not a valid name")
                         symbols[tok] = sp.Symbol(tok, positive=True) if tok in positive else sp.Symbol(tok, real=True)
     for p in positive:
@@ -340,41 +144,6 @@ def from_toml(source, name: str | None = None) -> SerialChain:
         raise RobotFileError(f"{where}: {exc}") from None
 
 
-def _expr_text_any(e) -> str:
-    """Text of an equation (functions and powers allowed) that parses back to ``e``."""
-    text = sp.sstr(e)
-    syms = {s.name: s for s in e.free_symbols}
-    try:
-        ok = parse_expr(text, syms, functions=FUNCTIONS) == e
-    except RobotFileError:
-        ok = False
-    if not ok:
-        raise RobotFileError(f"cannot write {e} in the mechanism-file grammar")
-    return text
-
-
-def _expr_text(e) -> str:
-    if isinstance(e, sp.Rational) and not isinstance(e, sp.Integer):
-        q = e.q
-        while q % 2 == 0:
-            q //= 2
-        while q % 5 == 0:
-            q //= 5
-        if q == 1:  # a finite decimal: write it as one (0.4318, not 2159/5000)
-            from decimal import Decimal, getcontext
-            getcontext().prec = 60
-            return format(Decimal(e.p) / Decimal(e.q), "f")
-    text = sp.sstr(e)
-    # check that what we write is what we read
-    syms = {s.name: s for s in e.free_symbols}
-    try:
-        if parse_expr(text, syms) != e:
-            raise RobotFileError(f"cannot write {e} in the robot-file grammar")
-    except RobotFileError:
-        raise RobotFileError(f"cannot write {e} in the robot-file grammar (only + - * / and pi)") from None
-    return text
-
-
 def to_toml(chain: SerialChain) -> str:
     """Write a DH chain as TOML that :func:`from_toml` reads back identically.
 
@@ -398,14 +167,14 @@ def to_toml(chain: SerialChain) -> str:
     if chain.parameters:
         lines.append("[values]")
         for k in sorted(chain.parameters, key=lambda s: s.name):
-            lines.append(f'{k.name} = "{_expr_text(sp.sympify(chain.parameters[k]))}"')
+            lines.append(f'{k.name} = "{expr_text(sp.sympify(chain.parameters[k]))}"')
         lines.append("")
     for link in chain.links:
         _, alpha, a, d, theta = link.dh
         lines.append("[[rows]]")
         for key, val in (("alpha", alpha), ("a", a), ("d", d), ("theta", theta)):
             if val != 0:
-                lines.append(f'{key} = "{_expr_text(val)}"')
+                lines.append(f'{key} = "{expr_text(val)}"')
         lines.append(f'joint = "{link.kind}"')
         if link.name:
             lines.append(f'name = "{link.name}"')
@@ -458,7 +227,7 @@ def from_urdf(source, snap_pi: bool = False, tol: float = 1e-6, tip: str | None 
         is missing, a link with two parents (a loop) or two children (a
         tree: pass ``tip``), an unknown joint type.
     """
-    text = _read_text(source)
+    text = read_text(source)
     if re.search(r"<!\s*(DOCTYPE|ENTITY)", text, re.IGNORECASE):
         raise RobotFileError("URDF with a DTD or entity declarations is refused (entity expansion)")
     try:
@@ -576,7 +345,7 @@ def load(path) -> SerialChain:
         raise OSError(f"no such robot file: {p!r}")
     ext = os.path.splitext(p)[1].lower()
     if ext == ".toml":
-        text = _read_text(p)
+        text = read_text(p)
         if re.search(r'^\s*kind\s*=\s*"closed-loop"', text, re.MULTILINE):
             from .mechanismfile import from_toml as mechanism_from_toml
             return mechanism_from_toml(text, name=os.path.basename(p))

@@ -37,6 +37,8 @@ import sympy as sp
 from .errors import AxisError, NotARotationError, NotSkewSymmetricError, ShapeError, UnknownSequenceError
 
 __all__ = [
+    "as_vector3",
+    "ELEMENTARY",
     "rot_x",
     "rot_y",
     "rot_z",
@@ -94,7 +96,20 @@ def as_matrix(M, shape: tuple[int, int] | None = None, what: str = "matrix") -> 
     return out
 
 
-def _vector3(v, what: str = "vector") -> sp.ImmutableMatrix:
+def as_vector3(v, what: str = "vector") -> sp.ImmutableMatrix:
+    """A 3-vector (list, tuple, row or column Matrix, numpy array) as a 3 × 1 ImmutableMatrix.
+
+    Raises
+    ------
+    ShapeError
+        Naming ``what``, when ``v`` is not three components.
+
+    Examples
+    --------
+    >>> from symkin.rotation import as_vector3
+    >>> as_vector3((1, 2, 3)).shape
+    (3, 1)
+    """
     try:
         if isinstance(v, np.ndarray):
             v = v.tolist()
@@ -159,7 +174,7 @@ def rot_z(angle) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
-_ELEMENTARY = {"X": rot_x, "Y": rot_y, "Z": rot_z}
+ELEMENTARY = {"X": rot_x, "Y": rot_y, "Z": rot_z}
 
 
 def rot_axis(name: str, angle) -> sp.ImmutableMatrix:
@@ -172,7 +187,7 @@ def rot_axis(name: str, angle) -> sp.ImmutableMatrix:
     True
     """
     try:
-        return _ELEMENTARY[name.upper()](angle)
+        return ELEMENTARY[name.upper()](angle)
     except (KeyError, AttributeError):
         raise AxisError(f"unknown axis {name!r}: expected 'X', 'Y' or 'Z'") from None
 
@@ -189,7 +204,7 @@ def skew(v) -> sp.ImmutableMatrix:
     [ 3,  0, -1],
     [-2,  1,  0]])
     """
-    x, y, z = _vector3(v, "skew() argument")
+    x, y, z = as_vector3(v, "skew() argument")
     return sp.ImmutableMatrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
 
 
@@ -288,7 +303,7 @@ def rot(axis, angle) -> sp.ImmutableMatrix:
     """
     if isinstance(axis, str):
         return rot_axis(axis, angle)
-    k = _vector3(axis, "rotation axis")
+    k = as_vector3(axis, "rotation axis")
     if all(e.is_number for e in k):
         n2 = sum((e**2 for e in k), sp.S.Zero)
         if abs(complex(n2)) < ROTATION_TOL**2:
@@ -298,7 +313,7 @@ def rot(axis, angle) -> sp.ImmutableMatrix:
     # Exact shortcuts keep elementary rotations in their familiar form.
     for name, unit in (("X", (1, 0, 0)), ("Y", (0, 1, 0)), ("Z", (0, 0, 1))):
         if tuple(k) == unit:
-            return _ELEMENTARY[name](angle)
+            return ELEMENTARY[name](angle)
     K = skew(k)
     R = sp.eye(3) + sp.sin(angle) * K + (1 - sp.cos(angle)) * (K * K)
     return sp.ImmutableMatrix(R.applyfunc(sp.expand))
@@ -388,7 +403,7 @@ def euler(seq: str, angles: Sequence, intrinsic: bool = True) -> sp.ImmutableMat
     factors = euler_factors(seq, angles, intrinsic)
     R = sp.eye(3)
     for axis, angle in factors:
-        R = R * _ELEMENTARY[axis](angle)
+        R = R * ELEMENTARY[axis](angle)
     return sp.ImmutableMatrix(R)
 
 

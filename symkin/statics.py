@@ -36,10 +36,12 @@ import numpy as np
 import sympy as sp
 
 from .errors import ShapeError
-from .rotation import _vector3
+from .result import MatrixResult
+from .rotation import as_vector3
 from .simplification import simplify as _simplify
 
 __all__ = [
+    "JointForces",
     "joint_forces",
     "manipulability",
     "condition_number",
@@ -49,7 +51,44 @@ __all__ = [
 ]
 
 
-def joint_forces(chain, force, moment, frame: int | None = None, method: str = "jacobian") -> sp.ImmutableMatrix:
+class JointForces(MatrixResult):
+    r"""``τ`` (n × 1) balancing a tip wrench: a SymPy matrix with what it refers to.
+
+    Attributes
+    ----------
+    chain : SerialChain
+    force, moment : ImmutableMatrix
+        The wrench ``[f; n]`` at the origin of the last frame.
+    frame : int
+        The frame the wrench is described in.
+    method : str
+        ``"jacobian"`` or ``"propagation"``.
+    wrench_symbols : tuple of Symbol
+        The symbols of the wrench (the second argument group of :meth:`lambdify`).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin import robots
+    >>> f = sp.symbols("f_x f_y", real=True)
+    >>> tau = robots.planar_2r().joint_forces((*f, 0), (0, 0, 0), frame=0)
+    >>> tau.wrench_symbols, tau.lambdify()([0, 0], [0, 1]).ravel().tolist()
+    ((f_x, f_y), [2.0, 1.0])
+    """
+
+    _meta = ("chain", "force", "moment", "frame", "method", "wrench_symbols")
+
+    def _lambdify_args(self):
+        return (self.chain.coordinates, self.wrench_symbols)
+
+    def _default_params(self):
+        return self.chain.parameters
+
+    def _latex_label(self):
+        return r"\boldsymbol{\tau}"
+
+
+def joint_forces(chain, force, moment, frame: int | None = None, method: str = "jacobian") -> JointForces:
     """Joint torques (R) and forces (P) that balance a wrench at the tip.
 
     Parameters
@@ -65,7 +104,7 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
 
     Returns
     -------
-    ImmutableMatrix (n × 1)
+    JointForces (n × 1)
 
     Raises
     ------
@@ -82,8 +121,8 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
     >>> (tj - tp).applyfunc(sp.simplify) == sp.zeros(3, 1)
     True
     """
-    f = _vector3(force, "force")
-    n = _vector3(moment, "moment")
+    f = as_vector3(force, "force")
+    n = as_vector3(moment, "moment")
     N = chain.n_frames
     j = N if frame is None else chain._check_index(frame)
     if method == "jacobian":
@@ -93,7 +132,15 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
         tau = _inward(chain, f, n, j)
     else:
         raise ValueError(f"method must be 'jacobian' or 'propagation', not {method!r}")
-    return sp.ImmutableMatrix(_simplify(sp.ImmutableMatrix(tau)))
+    F = sp.Matrix.vstack(f, n)
+    pnames = {str(k) for k in chain.parameters}
+    wrench = []  # the wrench's own symbols, in order of appearance in [f; n]
+    for e in F:
+        for x in sorted(e.free_symbols, key=sp.default_sort_key):
+            if x not in wrench and x not in chain.coordinates and str(x) not in pnames:
+                wrench.append(x)
+    return JointForces._result(_simplify(sp.ImmutableMatrix(tau)), chain=chain, force=f, moment=n, frame=j,
+                               method=method, wrench_symbols=tuple(wrench))
 
 
 def _inward(chain, f, n, j):

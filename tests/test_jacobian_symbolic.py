@@ -65,7 +65,7 @@ def test_puma560_wrist_frame_jacobian_is_block_triangular_and_cheap():
     assert J3.matrix[:3, 3:].is_zero_matrix
     assert sp.count_ops(J3.matrix) < sp.count_ops(ch.jacobian(frame=0).matrix) / 3
     d, how = determinant(J3)
-    assert how == "det J of non-zero rows"
+    assert how == "det J of the full rows (v_x, v_y, v_z, omega_x, omega_y, omega_z)"
     assert trig_equal(d, determinant(ch.jacobian(frame=0))[0])  # frame-invariant
 
 
@@ -77,10 +77,14 @@ def test_stanford_and_scara_singular_sets():
     assert {s.factor for s in robots.scara().singularities()} == {sin(t[1])}
 
 
-def test_deficient_chain_uses_gram_determinant():
-    d, how = determinant(robots.cylindrical().jacobian())
-    assert "Gram det(Jᵀ J)" in how and "deficient" in how
+def test_deficient_task_uses_gram_determinant():
+    """A 3-joint positioning arm asked about the full twist: Gram det(JᵀJ) of its non-zero rows."""
+    J = robots.cylindrical().jacobian()
+    d, how = determinant(J, task="full")
+    assert "Gram det(JᵀJ)" in how and "fewer joints than rows" in how
     assert d.free_symbols  # a real condition, not a constant
+    d3, how3 = determinant(J)  # the default task: its position rows, square
+    assert how3 == "det J of the position rows (v_x, v_y, v_z)" and d3.free_symbols
 
 
 def test_redundant_chain_uses_maximal_minors():

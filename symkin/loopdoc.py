@@ -1,0 +1,73 @@
+r"""Derivation documents of closed-loop mechanisms (``symkin derive four-bar``).
+
+:func:`derivation` writes the loop-closure equations, the velocity relation
+after eliminating the passive rates and the Gosselin–Angeles singularity
+types of the mechanism it is given into a :class:`symkin.Derivation`. It only
+reads the mechanism (a :class:`symkin.closedloop.ClosedLoop`, or anything with
+the same interface), so this module depends on nothing above the document
+level.
+
+Examples
+--------
+>>> from symkin.parallel import four_bar
+>>> print(derivation(four_bar(), "jacobian").to_text().splitlines()[0])
+four-bar: loop-closure velocity analysis
+"""
+
+from __future__ import annotations
+
+__all__ = ["WHAT", "derivation"]
+
+#: What :func:`derivation` can derive.
+WHAT = ("jacobian", "constraints", "singularities", "all")
+
+#: What :func:`derivation` reads from the mechanism it is given.
+_INTERFACE = ("name", "equations", "actuated", "passive", "output", "twist",
+              "constraint_jacobians", "velocity", "singularities")
+
+
+def derivation(mech, what: str = "jacobian"):
+    r"""A :class:`symkin.Derivation` of a mechanism (what ``symkin derive stewart --what jacobian`` prints).
+
+    ``what``: ``"constraints"`` (F = 0 and its partial derivatives),
+    ``"jacobian"`` (``J_x``, ``J_θ`` after elimination), ``"singularities"``
+    (determinants and types I–III) or ``"all"``.
+    """
+    from .document import Derivation
+
+    if what not in WHAT:
+        raise ValueError(f"what must be one of {', '.join(WHAT)}, not {what!r}")
+    if not all(hasattr(mech, attr) for attr in _INTERFACE):
+        raise TypeError(f"derivation() takes a ClosedLoop, not {type(mech).__name__}")
+    doc = Derivation(f"{mech.name}: loop-closure velocity analysis")
+    Jx, Jt, Jp = mech.constraint_jacobians()
+    xname = r"\mathbf{t}" if mech.twist is not None else r"\mathbf{x}"
+    if what in ("constraints", "all"):
+        doc.heading("Loop-closure equations")
+        doc.paragraph(f"Actuated: {', '.join(map(str, mech.actuated))}; passive: "
+                      f"{', '.join(map(str, mech.passive)) or 'none'}; output: {', '.join(map(str, mech.output))}.")
+        doc.equation(r"\mathbf{F}(\theta, \phi, \mathbf{x})", mech.equations, note="= 0")
+        doc.equation(r"\partial \mathbf{F} / \partial " + xname, Jx)
+        doc.equation(r"\partial \mathbf{F} / \partial \theta", Jt)
+        if mech.passive:
+            doc.equation(r"\partial \mathbf{F} / \partial \phi", Jp)
+    v = mech.velocity()
+    if what in ("jacobian", "all"):
+        doc.heading("Velocity: [J_x] x_dot + [J_theta] theta_dot = 0")
+        if mech.passive:
+            doc.paragraph("Passive rates eliminated with N, N [J_phi] = 0.")
+            doc.equation(r"[N]", v.elimination)
+        doc.equation(r"[J_{x}]", v.J_x, note="w.r.t. the platform twist [v; omega]" if mech.twist is not None else None)
+        doc.equation(r"[J_{\theta}]", v.J_theta)
+        doc.equation(r"[J_{x}] \dot{" + xname + r"} + [J_{\theta}] \dot{\theta}", v.relation(), note="= 0")
+    if what in ("singularities", "all"):
+        s = mech.singularities()
+        doc.heading("Singularities (Gosselin-Angeles)")
+        doc.equation(r"\det [J_{\theta}]", s.det_I, note="type I where zero")
+        if s.det_II is not None:
+            doc.equation(r"\det [J_{x}]", s.det_II, note="type II where zero")
+        else:
+            doc.paragraph("det J_x is not expanded symbolically; evaluate it numerically (det_function('II')).")
+        for t in s:
+            doc.paragraph(str(t) + (f" -- {t.reading}" if t.reading else ""))
+    return doc

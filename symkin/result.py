@@ -1,0 +1,227 @@
+r"""One result protocol: matrix-valued results that *are* SymPy matrices.
+
+Every matrix-valued result of symkin (serial and analytical Jacobians,
+closed-loop ``J_x`` / ``J_θ``, link twists, joint forces, …) is an instance
+of a subclass of :class:`MatrixResult`, itself a subclass of SymPy's
+``ImmutableDenseMatrix``. To SymPy, numpy and every printer it *is* the
+plain matrix: ``sympify``, ``sympy.Matrix``, ``np.array``, ``str``,
+``sympy.latex``, ``sympy.lambdify``, ``cse``, ``subs``, ``diff``,
+arithmetic and ``@`` give exactly what they give on the plain matrix, and
+``J == J.matrix`` holds with equal hashes.
+
+The metadata (chain, frame, point, task rows, coordinates, …) lives on the
+result itself and nowhere else: every operation returns a plain
+``ImmutableMatrix`` (``(2*J).frame`` is an ``AttributeError``, never a
+silently stale frame). SymPy builds the results of operations through
+``_new``/``_fromrep``/``func``/``type(self)(…)``; all four produce plain
+matrices here, so a derived matrix can never pretend to be a Jacobian.
+
+Methods a result adds or redefines, on purpose and documented on each class:
+``lambdify(backend=, params=)``, and, for Jacobians, ``det`` (of the task
+rows, see :mod:`symkin.jacobians`) and ``singularities``. Everything else
+is the SymPy Matrix API unchanged.
+
+Examples
+--------
+>>> import numpy as np, sympy as sp
+>>> from symkin import robots
+>>> J = robots.planar_2r().jacobian()
+>>> sp.Matrix(J).shape, np.array(J).shape
+((6, 2), (6, 2))
+>>> J == J.matrix, hash(J) == hash(J.matrix)
+(True, True)
+>>> type(2 * J).__name__, type(J.T).__name__
+('ImmutableDenseMatrix', 'ImmutableDenseMatrix')
+>>> J.frame, J.task
+(0, ('v_x', 'v_y'))
+
+References
+----------
+Ghosal, lecture 19, eqs. 13–18 (the quantities these results carry).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.core.basic import Basic
+from sympy.core.containers import Tuple
+from sympy.core.numbers import Integer
+
+__all__ = ["MatrixResult"]
+
+_Plain = sp.ImmutableDenseMatrix
+
+
+def _rebuild(cls, matrix, meta):
+    return cls._result(matrix, **meta)
+
+
+class MatrixResult(_Plain):
+    """Base of symkin's matrix-valued results: an ``ImmutableMatrix`` with metadata.
+
+    Subclasses list their metadata names in ``_meta`` and are built with
+    :meth:`_result`; calling the class like a matrix constructor gives a
+    plain ``ImmutableMatrix`` (this is what SymPy's internals do).
+
+    Attributes
+    ----------
+    matrix : ImmutableMatrix
+        The same entries as a plain SymPy matrix (no metadata).
+
+    Examples
+    --------
+    >>> from symkin.result import MatrixResult
+    >>> import sympy as sp
+    >>> r = MatrixResult._result(sp.Matrix([[1, 2]]))
+    >>> r.matrix, type(r.matrix).__name__
+    (Matrix([[1, 2]]), 'ImmutableDenseMatrix')
+    """
+
+    _meta: tuple = ()
+    _latex_label = None  # a LaTeX name shown in Jupyter, e.g. "{}^{0}[J]"
+
+    # --- construction: SymPy's generic paths give plain matrices -----------
+    def __new__(cls, *args, **kwargs):
+        return _Plain(*args, **kwargs)
+
+    @classmethod
+    def _new(cls, *args, **kwargs):
+        return _Plain._new(*args, **kwargs)
+
+    @classmethod
+    def _fromrep(cls, rep):
+        return _Plain._fromrep(rep)
+
+    @property
+    def func(self):
+        return _Plain
+
+    @classmethod
+    def _result(cls, matrix, **meta):
+        """Build a result from a matrix (anything ``ImmutableMatrix`` takes) and metadata."""
+        unknown = set(meta) - set(cls._meta)
+        if unknown:
+            raise TypeError(f"{cls.__name__} has no metadata {sorted(unknown)}")
+        plain = matrix.matrix if isinstance(matrix, MatrixResult) else _Plain(matrix)
+        rep = plain._rep
+        rows, cols = rep.shape
+        obj = Basic.__new__(cls, Integer(rows), Integer(cols), Tuple(*plain._args[2].args, sympify=False))
+        obj._rows, obj._cols, obj._rep = rows, cols, rep
+        obj._plain = plain
+        for name in cls._meta:
+            object.__setattr__(obj, name, meta.get(name))
+        return obj
+
+    def __hash__(self):
+        return hash(self._plain)  # Basic's hash would mix in the class name
+
+    __eq__ = _Plain.__eq__
+
+    def __reduce_ex__(self, protocol):
+        return _rebuild, (type(self), self.matrix, {k: getattr(self, k) for k in self._meta})
+
+    def __reduce__(self):
+        return self.__reduce_ex__(2)
+
+    def __getnewargs__(self):
+        return self.args
+
+    # --- the plain matrix ----------------------------------------------------
+    @property
+    def matrix(self) -> sp.ImmutableMatrix:
+        """The entries as a plain ``ImmutableMatrix`` (no metadata)."""
+        return self._plain
+
+    def _lambdify_args(self):
+        """The argument groups of :meth:`lambdify` (a tuple of symbol sequences)."""
+        raise NotImplementedError(f"{type(self).__name__} does not say its arguments")
+
+    def _default_params(self):
+        return None
+
+    def lambdify(self, backend: str = "numpy", params=None):
+        """A fast broadcasting numeric function of this result.
+
+        The same as ``symkin.lambdify(args, self, backend=backend,
+        params=params)`` with ``args`` the result's own argument groups (for
+        a Jacobian the joint coordinates; see each class). ``params`` defaults
+        to the published parameter values of the chain or mechanism the
+        result comes from; pass ``{}`` to keep every parameter symbolic
+        (``lambdify`` then refuses, naming the free ones).
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> f = robots.puma560().jacobian().lambdify()
+        >>> f([0, 0, 0, 0, 0, 0]).shape
+        (6, 6)
+        """
+        from .numeric import lambdify
+
+        if params is None:
+            params = self._default_params()
+        return lambdify(list(self._lambdify_args()), self.matrix, backend=backend, params=params)
+
+    # --- display -------------------------------------------------------------
+    def _sympyrepr(self, printer) -> str:
+        return printer._print(self.matrix)  # srepr names the plain class, so eval(srepr(J)) works
+
+    def _repr_latex_(self) -> str:
+        from .printing import latex
+
+        body = latex(self.matrix)
+        label = self._latex_label() if callable(self._latex_label) else None
+        return "$$%s = %s$$" % (label, body) if label else "$$%s$$" % body
+
+    def describe(self) -> str:
+        """One line saying what this result is (its metadata, in words)."""
+        return f"{type(self).__name__} {self.rows}x{self.cols}"
+
+
+def _chain_args(chain):
+    return (chain.coordinates, chain.rates)
+
+
+class FrameVector(MatrixResult):
+    r"""A frame quantity (``{}^jω_i``, ``{}^jV_i``, a twist ``[V; ω]``) of a chain.
+
+    Attributes
+    ----------
+    quantity : str
+        ``"omega"``, ``"V"`` or ``"twist"``.
+    frame : int
+        The moving frame i.
+    described_in : int
+        The frame j whose axes the components are in.
+    chain : SerialChain
+    point : ImmutableMatrix or None
+        For a twist of a point other than the origin, its coordinates in {i}.
+
+    ``lambdify()`` takes ``(coordinates, rates)``.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> w = robots.planar_2r().link_velocities()[2].omega
+    >>> w.T, w.quantity, w.frame, w.described_in
+    (Matrix([[0, 0, theta_1_dot + theta_2_dot]]), 'omega', 2, 2)
+    >>> float(w.lambdify()([0, 0], [1.0, 2.0])[2])
+    3.0
+    """
+
+    _meta = ("quantity", "frame", "described_in", "chain", "point")
+
+    def _lambdify_args(self):
+        return _chain_args(self.chain)
+
+    def _default_params(self):
+        return None if self.chain is None else self.chain.parameters
+
+    def _latex_label(self):
+        from .printing import quantity
+
+        label = self.chain.frame_label(self.frame) if self.chain is not None else self.frame
+        ref = self.chain.frame_label(self.described_in) if self.chain is not None and self.described_in else 0
+        if self.quantity == "twist":
+            return r"{}^{%s}\mathbf{t}_{%s}" % (ref, label)
+        return quantity(self.quantity, label, ref)
