@@ -52,7 +52,7 @@ from .result import FrameVector, MatrixResult
 from .rotation import as_vector3
 from .simplification import matmul
 from .simplification import simplify as _simplify
-from .singular import SingularSet, block_det, factor_pieces, split_factors
+from .singular import SingularSet, factors_of, block_det, factor_pieces, maximal_minors, split_factors
 
 __all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity",
            "ROW_NAMES", "TASKS", "task_rows", "default_task"]
@@ -229,7 +229,32 @@ class Jacobian(MatrixResult):
     def determinant(self, task=None, rows=None, gram: bool = False):
         """``(det, description)`` of the task rows; see :func:`determinant`."""
         A, names = self._task_matrix(task, rows)
-        return _determinant(A, names, gram)
+        return self._cached_determinant(A, names, gram)
+
+    def _cached_determinant(self, A, names, gram):
+        """Determinant (or minors) of ``A``, cached on this result.
+
+        For all six rows of the last frame's Jacobian, the determinant and
+        every maximal minor are the same in every frame and at every point
+        of that frame (both change J by a factor of determinant one), so
+        they are computed on the chain's most compact Jacobian.
+        """
+        cache = self.__dict__.setdefault("_determinants", {})
+        key = (names, bool(gram))
+        if key not in cache:
+            if gram and A.rows < A.cols:  # Σ minors², from the cached minors
+                minors, how = self._cached_determinant(A, names, False)
+                cache[key] = (_gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {_describe_rows(names)} "
+                                                      "(redundant)")
+                return cache[key]
+            ch = self.chain
+            if names == ROW_NAMES and ch is not None and self.link == ch.n_frames and A.shape == self.shape:
+                C = compact_jacobian(ch)
+                if C is not self:  # the chain caches C, so its determinants are shared
+                    cache[key] = C._cached_determinant(C.matrix, names, gram)
+                    return cache[key]
+            cache[key] = _determinant(A, names, gram)
+        return cache[key]
 
     def det(self, method=None, iszerofunc=None, *, task=None, rows=None):
         """Factored determinant of the task rows (of any J, square or not).
@@ -252,7 +277,7 @@ class Jacobian(MatrixResult):
         if method is not None or iszerofunc is not None:
             return self.matrix.det(method=method or "bareiss", iszerofunc=iszerofunc)
         A, names = self._task_matrix(task, rows)
-        d, _ = _determinant(A, names, gram=True)
+        d, _ = self._cached_determinant(A, names, gram=True)
         return d
 
     def singularities(self, task=None, rows=None, gram: bool = False) -> SingularSet:
@@ -392,17 +417,29 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
 
 
 def _gram_redundant(minors):
-    """``det(A Aᵀ) = Σ m_k²`` (Cauchy–Binet), with the factors common to all minors pulled out."""
-    common = None
+    """``det(A Aᵀ) = Σ m_k²`` (Cauchy–Binet), with the factors common to all minors pulled out.
+
+    The minors are products of irreducible factors (:func:`factor_pieces`),
+    so the common part is read off their factor lists without factoring again.
+    """
+    def key(f):
+        return -f if f.could_extract_minus_sign() else f
+
+    lists = []
     for m in minors:
-        fs = dict(sp.factor_list(m)[1]) if m != 0 else None
-        if fs is None:
+        if m == 0:
             continue
-        fs = {(-f if f.could_extract_minus_sign() else f): k for f, k in fs.items()}
-        common = fs if common is None else {f: min(k, common[f]) for f, k in fs.items() if f in common}
-    common = common or {}
+        coeff = sp.Mul(*[f for f in sp.Mul.make_args(m) if not f.free_symbols])
+        fs = {}
+        for f, k in factors_of(m):  # signs do not matter: every term is squared
+            fs[key(f)] = fs.get(key(f), 0) + k
+        lists.append((coeff, fs))
+    if not lists:
+        return sp.S.Zero
+    common = {f: min(fs.get(f, 0) for _, fs in lists) for f in lists[0][1]}
+    common = {f: k for f, k in common.items() if k > 0}
     g = sp.Mul(*[f ** k for f, k in common.items()])
-    rest = sp.Add(*[sp.cancel(m / g) ** 2 for m in minors if m != 0])
+    rest = sp.Add(*[(c * sp.Mul(*[f ** (k - common.get(f, 0)) for f, k in fs.items()])) ** 2 for c, fs in lists])
     return g ** 2 * rest
 
 
@@ -419,8 +456,7 @@ def _determinant(A, names, gram=False):
         return factor_pieces(block_det(A)), f"det J of the {how}"
     if A.rows > A.cols:
         return factor_pieces(block_det(A.T * A)), f"Gram det(JᵀJ) of the {how} (fewer joints than rows)"
-    minors = tuple(factor_pieces(block_det(A.extract(list(range(A.rows)), list(cols))))
-                   for cols in itertools.combinations(range(A.cols), A.rows))
+    minors = tuple(factor_pieces(m) for m in maximal_minors(A))
     if gram:
         return _gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {how} (redundant)"
     return minors, (f"the {len(minors)} maximal {A.rows}x{A.rows} minors of the {how} "
@@ -504,14 +540,14 @@ def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
     J = _as_jacobian(J)
     A, names = J._task_matrix(task, rows)
     coords = J.coordinates
-    d, how = _determinant(A, names)
+    d, how = J._cached_determinant(A, names, False)
     if not isinstance(d, tuple):
-        conds, dropped = split_factors(d, coords)
+        conds, dropped = split_factors(d, coords, factored=True)
         method = "det" if A.rows == A.cols else "gram"
         return SingularSet(conds, task=names, method=method, determinant=d, dropped=dropped, description=how)
     from .families import redundant_families
 
-    found = [split_factors(m, coords) for m in d]
+    found = [split_factors(m, coords, factored=True) for m in d]
     sets = [{s.factor: s for s in c} for c, _ in found]
     common = set(sets[0]).intersection(*sets[1:]) if sets else set()
     conds = tuple(sorted((sets[0][f] for f in common), key=lambda s: sp.default_sort_key(s.factor)))

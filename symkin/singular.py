@@ -31,6 +31,7 @@ Examples
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -40,9 +41,9 @@ import sympy as sp
 from .simplification import simplify as _simplify
 
 __all__ = ["Singularity", "SingularFamily", "SingularSet", "singular_conditions", "split_factors",
-           "never_zero", "block_det", "factor_pieces"]
+           "never_zero", "block_det", "maximal_minors", "factor_pieces", "factors_of"]
 
-#: Relative tolerance of :meth:`Singularity.holds`: ``|f| ≤ tol · (sum of |terms|)``.
+#: Tolerance of :meth:`Singularity.holds`: ``|f| ≤ tol · max(‖∇f‖, Σ|terms|)``.
 HOLD_TOL = 1e-8
 
 
@@ -52,11 +53,17 @@ HOLD_TOL = 1e-8
 
 @functools.lru_cache(maxsize=4096)
 def _numeric(f: sp.Expr):
-    """``(symbols, value(f), scale(f))`` with scale the sum of the terms' magnitudes."""
+    """``(symbols, value, scale, gradient)`` of ``f`` as plain-float functions.
+
+    ``scale`` is the sum of the magnitudes of the terms (0 for one term),
+    ``gradient`` the list of partial derivatives in every free symbol.
+    """
     syms = tuple(sorted(f.free_symbols, key=sp.default_sort_key))
     terms = sp.Add.make_args(sp.expand(f)) if f.is_Add else (f,)
-    scale = sp.Add(*[sp.Abs(t) for t in terms]) if len(terms) > 1 else sp.Abs(f)
-    return syms, sp.lambdify(syms, f, "math"), sp.lambdify(syms, scale, "math")
+    scale = sp.Add(*[sp.Abs(t) for t in terms]) if len(terms) > 1 else sp.S.Zero
+    grad = [sp.diff(f, x) for x in syms]
+    return (syms, sp.lambdify(syms, f, "math"), sp.lambdify(syms, scale, "math"),
+            sp.lambdify(syms, grad, "math"))
 
 
 def _values_for(syms, values: Mapping):
@@ -73,10 +80,13 @@ def _values_for(syms, values: Mapping):
 
 
 def _holds(f, values, tol):
-    syms, fv, sv = _numeric(f)
+    """``|f| ≤ tol · max(‖∇f‖, Σ|terms|)``: within ``tol`` of the zero set, or cancelling to ``tol``."""
+    syms, fv, sv, gv = _numeric(f)
     x = _values_for(syms, values)
-    val, scale = abs(fv(*x)), sv(*x)
-    return val <= tol * max(scale, 1e-300) or val == 0.0
+    val = abs(fv(*x))
+    if val == 0.0:
+        return True
+    return val <= tol * max(math.hypot(*gv(*x)) if syms else 0.0, sv(*x))
 
 
 # ---------------------------------------------------------------------------
@@ -127,8 +137,10 @@ class Singularity:
     def holds(self, values: Mapping, tol: float = HOLD_TOL) -> bool:
         """Whether the condition holds numerically at ``values`` (symbol or name → number).
 
-        ``|factor| ≤ tol · Σ|terms|``: relative to the size of the terms
-        that cancel, so it does not depend on units.
+        ``|factor| ≤ tol · max(‖∇factor‖, Σ|terms|)``: the configuration is
+        within about ``tol`` of the zero set (first order), or the terms
+        cancel to a relative ``tol``. ``values`` must give every symbol of
+        the factor (joint variables and parameters).
         """
         return _holds(self.factor, values, tol)
 
@@ -272,7 +284,26 @@ def _canonical_factor(f: sp.Expr) -> sp.Expr:
     return f
 
 
-def split_factors(det, angles=None) -> tuple[tuple, tuple]:
+def factors_of(d):
+    """``[(factor, power)]`` of a product already factored piece by piece (see :func:`factor_pieces`).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin.singular import factors_of
+    >>> x, y = sp.symbols("x y")
+    >>> factors_of(-2*x**2*(x + y))
+    [(x, 2), (x + y, 1)]
+    """
+    out = []
+    for f in sp.Mul.make_args(d):
+        base, e = f.as_base_exp()
+        if base.free_symbols:
+            out.append((base, int(e) if e.is_Integer else 1))
+    return out
+
+
+def split_factors(det, angles=None, factored: bool = False) -> tuple[tuple, tuple]:
     """``(conditions, dropped)``: the vanishing factors of ``det`` and those that cannot vanish.
 
     Parameters
@@ -282,6 +313,9 @@ def split_factors(det, angles=None) -> tuple[tuple, tuple]:
     angles : iterable of Symbol, optional
         Symbols to be solved for in ``(-π, π]`` when a factor depends on one
         of them only. Defaults to every free symbol.
+    factored : bool
+        ``det`` is already a product of irreducible factors (the output of
+        :func:`factor_pieces`): read them off instead of factoring again.
 
     Examples
     --------
@@ -296,7 +330,7 @@ def split_factors(det, angles=None) -> tuple[tuple, tuple]:
     if det == 0:
         return (Singularity(sp.S.Zero, 1, (), None),), ()
     angles = set(det.free_symbols if angles is None else angles)
-    _, factors = sp.factor_list(det)
+    factors = factors_of(det) if factored else sp.factor_list(det)[1]
     out, dropped = [], []
     for f, m in factors:
         f = _canonical_factor(f)
@@ -392,6 +426,67 @@ def _sparse_det(A):
     if len(terms) == 1:
         return terms[0]
     return _simplify(sp.Add(*terms), group=None)
+
+
+def maximal_minors(A) -> tuple:
+    """All maximal minors of a wide matrix (m × n, n ≥ m), columns in lexicographic order.
+
+    One cofactor expansion shared by all of them: every sub-determinant is
+    keyed by its row and column sets and computed once (the seven 6 × 6
+    minors of a 7-axis arm share most of their 5 × 5 and smaller ones).
+    Expansion is along the sparsest row or column, sums are simplified as
+    they are built, as in :func:`block_det`.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin.singular import maximal_minors
+    >>> a, b = sp.symbols("a b")
+    >>> maximal_minors(sp.Matrix([[1, a, 0], [0, b, 1]]))
+    (b, 1, a)
+    """
+    A = sp.Matrix(A)
+    m, n = A.shape
+    if n < m:
+        raise ValueError(f"maximal_minors needs at least as many columns as rows, got {m}x{n}")
+    zero = [[A[i, j] == 0 for j in range(n)] for i in range(m)]
+    memo: dict = {}
+
+    def det(rows, cols):
+        key = (rows, cols)
+        if key in memo:
+            return memo[key]
+        k = len(rows)
+        if k == 1:
+            out = A[rows[0], cols[0]]
+        elif k == 2:
+            (r0, r1), (c0, c1) = rows, cols
+            out = _simplify(A[r0, c0] * A[r1, c1] - A[r0, c1] * A[r1, c0], group=None)
+        else:
+            zr = [sum(zero[i][j] for j in cols) for i in rows]
+            zc = [sum(zero[i][j] for i in rows) for j in cols]
+            terms = []
+            if max(zc) > max(zr):
+                b = zc.index(max(zc))
+                j = cols[b]
+                rest = cols[:b] + cols[b + 1:]
+                for a, i in enumerate(rows):
+                    if not zero[i][j]:
+                        terms.append((-1) ** (a + b) * A[i, j] * det(rows[:a] + rows[a + 1:], rest))
+            else:
+                a = zr.index(max(zr))
+                i = rows[a]
+                rest = rows[:a] + rows[a + 1:]
+                for b, j in enumerate(cols):
+                    if not zero[i][j]:
+                        terms.append((-1) ** (a + b) * A[i, j] * det(rest, cols[:b] + cols[b + 1:]))
+            terms = [t for t in terms if t != 0]
+            out = sp.S.Zero if not terms else terms[0] if len(terms) == 1 else _simplify(sp.Add(*terms), group=None)
+        memo[key] = out
+        return out
+
+    rows = tuple(range(m))
+    return tuple(det(rows, cols) for cols in itertools.combinations(range(n), m))
 
 
 def factor_pieces(d):
@@ -503,7 +598,7 @@ class SingularSet(Sequence):
             raise ValueError(f"this singular set was found by {self.method!r}; it has no minors")
         out = []
         for m in self.minors:
-            syms, fv, _ = _numeric(sp.sympify(m))
+            syms, fv, _, _ = _numeric(sp.sympify(m))
             out.append(float(fv(*_values_for(syms, values))))
         return out
 
