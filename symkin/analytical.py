@@ -35,7 +35,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .angular import euler_rate_matrix, euler_singularities
-from .jacobians import _determinant, default_task, jacobian
+from .jacobians import task_determinant, default_task, jacobian
 from .result import MatrixResult
 from .rotation import parse_sequence
 from .simplification import simplify as _simplify
@@ -116,7 +116,7 @@ class AnalyticalJacobian(MatrixResult):
             return self.matrix.det(method=method or "bareiss", iszerofunc=iszerofunc)
         names = self.task
         A = self.matrix.extract([POSE_ROWS.index(r) for r in names], list(range(self.cols)))
-        num, den = sp.fraction(sp.cancel(sp.together(_determinant(A, names, gram=True)[0])))
+        num, den = sp.fraction(sp.cancel(sp.together(task_determinant(A, names, gram=True)[0])))
         return sp.factor(num) / sp.factor(den) if den != 1 else sp.factor(num)
 
     def singularities(self) -> SingularSet:

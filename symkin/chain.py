@@ -46,7 +46,7 @@ import sympy as sp
 
 from .coords import Coordinate
 from .errors import DHError, FrameIndexError
-from .joints import Fixed, Joint, Link, Prismatic, Revolute, _p, _R, transform
+from .joints import Fixed, Joint, Link, Prismatic, Revolute, rotation_part, transform, translation_part
 from .rotation import as_vector3, rot_x, rot_z
 from .simplification import matmul
 from .simplification import simplify as _simplify
@@ -310,7 +310,7 @@ class SerialChain:
         Ts = [sp.ImmutableMatrix.eye(4)]
         for link in self.links:
             T = matmul(Ts[-1], link.transform())
-            Ts.append(transform(self._simp(_R(T)), self._simp(_p(T))))
+            Ts.append(transform(self._simp(rotation_part(T)), self._simp(translation_part(T))))
         return tuple(Ts)
 
     def transform(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
@@ -327,12 +327,12 @@ class SerialChain:
             return self._base_transforms[i]
         if i < j:
             T = self.transform(j, i)
-            R, p = _R(T), _p(T)
+            R, p = rotation_part(T), translation_part(T)
             return transform(R.T, self._simp(-R.T * p))
         T = sp.ImmutableMatrix.eye(4)
         for link in self.links[j:i]:
             T = matmul(T, link.transform())
-        return transform(self._simp(_R(T)), self._simp(_p(T)))
+        return transform(self._simp(rotation_part(T)), self._simp(translation_part(T)))
 
     def rotation(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
         """``{}^j_iR``: the orientation of frame {i} described in frame {j}.
@@ -343,18 +343,18 @@ class SerialChain:
         i, j = self._check_index(i), self._check_index(j)
         if j == 0 and "_base_transforms" not in self.__dict__:
             return self._base_rotations[i]
-        return _R(self.transform(i, j))
+        return rotation_part(self.transform(i, j))
 
     @cached_property
     def _base_rotations(self) -> tuple:
         Rs = [sp.ImmutableMatrix.eye(3)]
         for link in self.links:
-            Rs.append(self._simp(matmul(Rs[-1], _R(link.transform()))))
+            Rs.append(self._simp(matmul(Rs[-1], rotation_part(link.transform()))))
         return tuple(Rs)
 
     def origin(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
         """``{}^jO_i``: the origin of frame {i} described in frame {j}."""
-        return _p(self.transform(i, j))
+        return translation_part(self.transform(i, j))
 
     # -- parameters ---------------------------------------------------------
     def subs(self, values: Mapping | None = None) -> "SerialChain":

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .files import write_text
-from .printing import LectureLatexPrinter, _as_printable, escape_text
+from .printing import LectureLatexPrinter, as_printable, escape_text
 
 __all__ = ["Derivation"]
 
@@ -120,7 +120,7 @@ class Derivation:
         if not isinstance(lhs, str):
             raise TypeError(f"the left-hand side must be a LaTeX string, not {type(lhs).__name__}")
         _check_braces(lhs)
-        rhs = _as_printable(rhs)
+        rhs = as_printable(rhs)
         if not self._blocks or not isinstance(self._blocks[-1], _Group):
             self._blocks.append(_Group())
         self._blocks[-1].equations.append(_Equation(lhs, rhs, note, plain))

@@ -55,7 +55,7 @@ from .simplification import simplify as _simplify
 from .singular import SingularSet, factors_of, block_det, factor_pieces, maximal_minors, split_factors
 
 __all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity",
-           "ROW_NAMES", "TASKS", "task_rows", "default_task"]
+           "ROW_NAMES", "TASKS", "task_rows", "default_task", "task_determinant"]
 
 #: Names of the six rows of a twist ``[V; ω]``, in order.
 ROW_NAMES = ("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z")
@@ -253,7 +253,7 @@ class Jacobian(MatrixResult):
                 if C is not self:  # the chain caches C, so its determinants are shared
                     cache[key] = C._cached_determinant(C.matrix, names, gram)
                     return cache[key]
-            cache[key] = _determinant(A, names, gram)
+            cache[key] = task_determinant(A, names, gram)
         return cache[key]
 
     def det(self, method=None, iszerofunc=None, *, task=None, rows=None):
@@ -443,8 +443,8 @@ def _gram_redundant(minors):
     return g ** 2 * rest
 
 
-def _determinant(A, names, gram=False):
-    """``(det, description)`` of a task matrix ``A`` with rows ``names``.
+def task_determinant(A, names, gram=False):
+    """``(det, description)`` of a task matrix ``A`` with rows ``names`` (uncached; see :meth:`Jacobian.determinant`).
 
     Square: det. Deficient (fewer columns): Gram ``det(AᵀA)``. Redundant:
     the tuple of factored maximal minors, or with ``gram`` the Gram

@@ -30,7 +30,7 @@ from .errors import DHError
 from .rotation import as_vector3, rot
 from .simplification import matmul
 
-__all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Link", "transform"]
+__all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Link", "transform", "rotation_part", "translation_part"]
 
 _Z = sp.ImmutableMatrix([0, 0, 1])
 
@@ -52,11 +52,13 @@ def transform(R=None, p=None) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix(T)
 
 
-def _R(T):
+def rotation_part(T):
+    """The 3 × 3 rotation block of a 4 × 4 transform."""
     return sp.ImmutableMatrix(T[:3, :3])
 
 
-def _p(T):
+def translation_part(T):
+    """The 3 × 1 translation column of a 4 × 4 transform."""
     return sp.ImmutableMatrix(T[:3, 3])
 
 

@@ -58,7 +58,7 @@ from sympy.printing.c import C99CodePrinter
 
 from .errors import ShapeError, SymkinError
 
-__all__ = ["lambdify", "NumericFunction", "c_available", "CompileError"]
+__all__ = ["lambdify", "NumericFunction", "c_available", "CompileError", "prepare"]
 
 
 class CompileError(SymkinError, RuntimeError):
@@ -112,7 +112,14 @@ def _substitute(expr, params):
     return expr.xreplace(rep)
 
 
-def _prepare(args, expr, params):
+def prepare(args, expr, params):
+    """``(flat symbols, argument spec, entries, shape)``: what every backend and exporter prints.
+
+    The arguments flattened (with how to split the inputs again), the
+    expression's entries with ``params`` substituted, and its shape. Shared
+    by :func:`lambdify` and :mod:`symkin.codegen`, so a function and its
+    exported code always agree.
+    """
     flat, spec = _flatten_args(args)
     if isinstance(expr, sp.MatrixBase):
         expr = sp.ImmutableMatrix(expr)
@@ -310,7 +317,7 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) 
     >>> f(np.array([0.0, np.pi])).round(12).tolist()
     [[[2.0, 0.0], [0.0, 1.0]], [[-2.0, 0.0], [0.0, 1.0]]]
     """
-    flat, spec, entries, shape = _prepare(args, expr, params)
+    flat, spec, entries, shape = prepare(args, expr, params)
     return NumericFunction(flat, spec, entries, shape, backend)
 
 

@@ -38,7 +38,7 @@ from sympy.printing.latex import LatexPrinter, translate
 
 from .coords import Coordinate
 
-__all__ = ["LectureLatexPrinter", "latex", "quantity", "escape_text", "compact_index"]
+__all__ = ["LectureLatexPrinter", "latex", "quantity", "escape_text", "compact_index", "as_printable"]
 
 _BAD_CHARS = {"{": r"\{", "}": r"\}", "\\": r"\backslash{}", "$": r"\$", "%": r"\%",
               "#": r"\#", "&": r"\&", "~": r"\sim{}"}
@@ -251,12 +251,25 @@ def latex(expr, compact: bool = True, **settings) -> str:
     's_{23} \\dot{\\theta}_{2}'
     """
     if compact:
-        printer_expr = _as_printable(expr)
+        printer_expr = as_printable(expr)
         return LectureLatexPrinter(settings).doprint(printer_expr)
-    return sp.latex(_as_printable(expr), **settings)
+    return sp.latex(as_printable(expr), **settings)
 
 
-def _as_printable(expr):
+def as_printable(expr):
+    """``expr`` as something SymPy's printers take (numbers and lists become SymPy objects).
+
+    Raises
+    ------
+    TypeError
+        Naming the type, for anything else.
+
+    Examples
+    --------
+    >>> from symkin.printing import as_printable
+    >>> as_printable([[1, 2]])
+    Matrix([[1, 2]])
+    """
     if hasattr(expr, "_latex") or isinstance(expr, (sp.Basic, sp.MatrixBase)):
         return expr
     if isinstance(expr, (int, float, complex, list, tuple)):
