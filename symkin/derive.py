@@ -151,7 +151,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
 
 
 def _jacobian_sections(doc, chain, what, frame):
-    from .jacobians import compact_jacobian, determinant
+    from .jacobians import compact_jacobian
     from .simplification import count_ops_cse, trig_equal
 
     N = chain.n_frames
@@ -168,17 +168,26 @@ def _jacobian_sections(doc, chain, what, frame):
         return
     if what == "singularities":
         C = compact_jacobian(chain)
-        d, how = determinant(C)
+        sing = chain.singularities()
+        d = sing.determinant if sing.minors is None else sing.minors
         doc.heading("Singularities in the velocity domain")
-        doc.paragraph(f"From the Jacobian described in frame {chain.frame_label(C.frame)}: {how}.")
+        doc.paragraph(f"From the Jacobian described in frame {chain.frame_label(C.frame)}: {sing.description}.")
         if isinstance(d, tuple):
             for k, m in enumerate(d, start=1):
                 doc.equation(r"\Delta_{%d}" % k, m)
         else:
             doc.equation(r"\det[J]", d)
-        for s in chain.singularities():
-            doc.equation(LectureLatexPrinter().doprint(s.factor), sp.S.Zero, plain=sp.sstr(s.factor),
-                         note=None if s.values is None else f"{s.variables[0]} in {sp.sstr(s.values)}")
+        if sing.dropped:
+            doc.paragraph("Factors that never vanish (dropped): " + ", ".join(sp.sstr(f) for f in sing.dropped) + ".")
+        for s in sing:
+            if hasattr(s, "factor"):
+                doc.equation(LectureLatexPrinter().doprint(s.factor), sp.S.Zero, plain=sp.sstr(s.factor),
+                             note=None if s.values is None else f"{s.variables[0]} in {sp.sstr(s.values)}")
+            else:
+                doc.paragraph("$%s$" % s.latex(), latex=True, plain=str(s))
+        if not sing.exact:
+            doc.paragraph("These families are singular (each proved: every minor vanishes on it); "
+                          "the whole singular set is where all the minors vanish together.")
         return
     f = sp.Matrix(sp.symbols("f_x f_y f_z", real=True))
     n = sp.Matrix(sp.symbols("n_x n_y n_z", real=True))

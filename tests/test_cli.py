@@ -152,3 +152,15 @@ def test_parallel_mechanisms_on_the_command_line(name):
     assert p.returncode == 0, p.stderr
     assert "[J_x]" in p.stdout and "[J_theta]" in p.stdout
     assert run("derive", name, "--what", "fk").returncode == 2
+
+
+def test_derive_singularities_of_a_redundant_arm(tmp_path):
+    """A planar 4R is redundant in (v_x, v_y, ω_z): its singular set is a proved family, printed as one."""
+    path = tmp_path / "planar4r.toml"
+    path.write_text('name = "planar-4r"\nvariables = ["q_1", "q_2", "q_3", "q_4"]\n'
+                    '[[rows]]\ntheta = "q_1"\n[[rows]]\na = 1\ntheta = "q_2"\n[[rows]]\na = 1\ntheta = "q_3"\n'
+                    '[[rows]]\na = 1\ntheta = "q_4"\n[[rows]]\na = 1\n')
+    p = run("derive", str(path), "--what", "singularities")
+    assert p.returncode == 0, p.stderr
+    assert "maximal 3x3 minors of the planar rows" in p.stdout
+    assert "sin(q_2) = 0  (q_2 = 0, pi) and sin(q_3) = 0  (q_3 = 0, pi)  [rank 2 of 3]" in p.stdout
