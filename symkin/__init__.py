@@ -28,6 +28,7 @@ from .errors import (
     DHError,
     FrameIndexError,
     MechanismError,
+    CoordinateError,
     NotARotationError,
     NotSkewSymmetricError,
     ShapeError,
@@ -81,5 +82,6 @@ __all__ = [
     "JointForces", "joint_forces", "manipulability", "condition_number", "velocity_ellipsoid", "force_ellipsoid", "null_wrench",
     "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",
     "UnknownSequenceError", "AxisError", "DHError", "FrameIndexError", "MechanismError", "RobotFileError",
+    "CoordinateError",
     "CompileError",
 ]

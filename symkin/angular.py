@@ -36,6 +36,7 @@ from collections.abc import Callable, Sequence
 import sympy as sp
 
 from .coords import Coordinate, coordinates, time_derivative
+from .errors import CoordinateError
 from .rotation import ELEMENTARY, as_matrix, as_vector3, check_rotation, euler_factors, skew
 from .simplification import trig_reduce
 from .singular import Singularity, singular_conditions
@@ -69,6 +70,13 @@ def _finish(expr, simplify: Callable | None):
 
 def _prepare(R, check=True):
     R = check_rotation(R, "rotation matrix") if check else as_matrix(R, (3, 3), "rotation matrix")
+    plain = sorted((s for s in R.free_symbols if not isinstance(s, Coordinate)), key=str)
+    if plain and not R.atoms(Coordinate):
+        names = ", ".join(str(s) for s in plain)
+        raise CoordinateError(
+            f"the rotation depends on {names} but on no coordinate, so its angular velocity would be 0: "
+            f"make the angles with symkin.coordinates({' '.join(str(s) for s in plain)!r}) "
+            "(plain SymPy symbols are constants)")
     Rd = time_derivative(R)
     return R, Rd
 

@@ -119,6 +119,13 @@ def _dh_link(row, i: int, convention: str) -> Link:
         raise DHError(f"row {i}: more than one joint coordinate in one row: {in_theta or in_d}")
     declared = row.get("joint")
     kind = "R" if in_theta else "P" if in_d else "fixed"
+    if kind == "fixed" and declared is None:
+        plain = sorted((x for x in theta.free_symbols if not isinstance(x, Coordinate)), key=str)
+        if plain:
+            raise DHError(
+                f"row {i}: theta = {theta} holds the plain SymPy symbol {plain[0]}, not a joint coordinate, so this "
+                f"row would be a fixed frame; make the joint variable with symkin.coordinates({str(plain[0])!r}), "
+                "or add joint='fixed' if theta is a constant parameter")
     if declared is not None:
         norm = {"r": "R", "revolute": "R", "p": "P", "prismatic": "P", "fixed": "fixed"}.get(str(declared).lower())
         if norm is None:
@@ -375,8 +382,15 @@ class SerialChain:
         rep = {}
         for k, v in values.items():
             key = by_name.get(k) if isinstance(k, str) else k
-            if key is not None:
-                rep[key] = sp.sympify(v)
+            if key is None:
+                continue
+            if isinstance(v, str):
+                raise DHError(f"subs: the value of {k} is the string {v!r}; give a number or SymPy expression "
+                              "(strings are never evaluated)")
+            try:
+                rep[key] = sp.sympify(v, strict=True)
+            except (sp.SympifyError, TypeError):
+                raise DHError(f"subs: the value of {k} ({v!r}) is not a number or SymPy expression") from None
         new_links = []
         for link in self.links:
             j = link.joint

@@ -27,6 +27,7 @@ __all__ = [
     "DHError",
     "FrameIndexError",
     "MechanismError",
+    "CoordinateError",
 ]
 
 
@@ -64,3 +65,7 @@ class FrameIndexError(SymkinError, IndexError):
 
 class MechanismError(SymkinError, ValueError):
     """A closed-loop mechanism is ill-posed (equation count, roles, legs, platform)."""
+
+
+class CoordinateError(SymkinError, ValueError):
+    """A plain SymPy symbol stands where a time-varying coordinate is needed (use ``symkin.coordinates``)."""

@@ -110,6 +110,8 @@ def as_vector3(v, what: str = "vector") -> sp.ImmutableMatrix:
     >>> as_vector3((1, 2, 3)).shape
     (3, 1)
     """
+    if isinstance(v, str) or (isinstance(v, (list, tuple)) and any(isinstance(x, str) for x in v)):
+        raise ShapeError(f"{what} contains a string; give numbers or SymPy expressions (strings are never evaluated)")
     try:
         if isinstance(v, np.ndarray):
             v = v.tolist()
