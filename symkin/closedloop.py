@@ -37,7 +37,7 @@ from .errors import MechanismError
 from .legs import as_coordinates, legs_loop, simplify_entry
 from .simplification import is_trig_zero
 from .result import MatrixResult
-from .singular import HOLD_TOL, SingularSet, block_det, factor_pieces, split_factors
+from .singular import Conjunction, SingularSet, block_det, factor_pieces, split_factors
 
 __all__ = ["ClosedLoop", "LoopVelocity", "LoopMatrix", "TypedSingularity", "SingularityAnalysis", "KINDS"]
 
@@ -50,7 +50,7 @@ KINDS = ("I", "II", "III")
 # ---------------------------------------------------------------------------
 
 @dataclass(frozen=True)
-class TypedSingularity:
+class TypedSingularity(Conjunction):
     """A singular condition of one Gosselin–Angeles type.
 
     ``conditions`` is a conjunction: one :class:`~symkin.Singularity` for types
@@ -64,21 +64,8 @@ class TypedSingularity:
     conditions: tuple
     reading: str | None = None
 
-    @property
-    def condition(self):
-        """The conjunction as a SymPy ``And`` of equations (an ``Eq`` for one)."""
-        return sp.And(*[c.condition for c in self.conditions])
-
-    @property
-    def variables(self) -> tuple:
-        return tuple(sorted({v for c in self.conditions for v in c.variables}, key=sp.default_sort_key))
-
-    def holds(self, values: Mapping, tol: float = HOLD_TOL) -> bool:
-        """Whether every condition holds numerically at ``values``."""
-        return all(c.holds(values, tol) for c in self.conditions)
-
     def latex(self) -> str:
-        return r"\text{%s: } " % self.kind + r" \;\wedge\; ".join(c.latex() for c in self.conditions)
+        return r"\text{%s: } " % self.kind + super().latex()
 
     def __str__(self):
         return f"{self.kind}: " + " and ".join(str(c) for c in self.conditions)

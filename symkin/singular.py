@@ -40,7 +40,7 @@ import sympy as sp
 
 from .simplification import simplify as _simplify
 
-__all__ = ["Singularity", "SingularFamily", "SingularSet", "singular_conditions", "split_factors",
+__all__ = ["Singularity", "Conjunction", "SingularFamily", "SingularSet", "singular_conditions", "split_factors",
            "never_zero", "block_det", "maximal_minors", "factor_pieces", "factors_of"]
 
 #: Tolerance of :meth:`Singularity.holds`: ``|f| ≤ tol · max(‖∇f‖, Σ|terms|)``.
@@ -168,8 +168,33 @@ class Singularity:
         return text
 
 
+class Conjunction:
+    """What a conjunction of conditions can do: the base of :class:`SingularFamily` and of closed-loop types.
+
+    Subclasses have a ``conditions`` tuple of :class:`Singularity`.
+    """
+
+    conditions: tuple
+
+    @property
+    def condition(self):
+        """The conjunction as a SymPy ``And`` of equations (an ``Eq`` for one)."""
+        return sp.And(*[c.condition for c in self.conditions])
+
+    @property
+    def variables(self) -> tuple:
+        return tuple(sorted({v for c in self.conditions for v in c.variables}, key=sp.default_sort_key))
+
+    def holds(self, values: Mapping, tol: float = HOLD_TOL) -> bool:
+        """Whether every condition holds numerically at ``values``."""
+        return all(c.holds(values, tol) for c in self.conditions)
+
+    def latex(self) -> str:
+        return r" \;\wedge\; ".join(c.latex() for c in self.conditions)
+
+
 @dataclass(frozen=True)
-class SingularFamily:
+class SingularFamily(Conjunction):
     """A conjunction of conditions that together make the task rows lose rank.
 
     Examples
@@ -185,25 +210,9 @@ class SingularFamily:
     conditions: tuple
     reading: str | None = None
 
-    @property
-    def condition(self):
-        """The conjunction as a SymPy ``And`` of equations."""
-        return sp.And(*[c.condition for c in self.conditions])
-
-    @property
-    def variables(self) -> tuple:
-        return tuple(sorted({v for c in self.conditions for v in c.variables}, key=sp.default_sort_key))
-
-    def holds(self, values: Mapping, tol: float = HOLD_TOL) -> bool:
-        """Whether every condition holds numerically at ``values``."""
-        return all(c.holds(values, tol) for c in self.conditions)
-
     def __str__(self) -> str:
         text = " and ".join(str(c) for c in self.conditions)
         return text + (f"  [{self.reading}]" if self.reading else "")
-
-    def latex(self) -> str:
-        return r" \;\wedge\; ".join(c.latex() for c in self.conditions)
 
 
 # ---------------------------------------------------------------------------
