@@ -93,7 +93,7 @@ def _candidates(coords, kinds, minor_factors):
     """Candidate values per joint: roots of one-variable factors, then axis-aligning values."""
     roots = {q: [] for q in coords}
     sources = {}
-    for f in minor_factors:
+    for f in sorted(set(minor_factors), key=sp.default_sort_key):  # the same order in every process
         syms = f.free_symbols & set(coords)
         if len(syms) != 1 or f.free_symbols - syms:
             continue
@@ -206,4 +206,4 @@ def redundant_families(A, coords, params=None, minor_factors=(), depth: int = 3,
         for q, v in rep.items():
             Q[0, coords.index(q)] = float(v)
         families.append(SingularFamily(tuple(conds), _rank_reading(evaluate(Q)[0])))
-    return tuple(families)
+    return tuple(sorted(families, key=lambda f: (len(f.conditions), str(f))))
