@@ -19,7 +19,7 @@ from collections.abc import Callable
 import sympy as sp
 
 from .document import Derivation
-from .printing import LectureLatexPrinter, quantity
+from .printing import LectureLatexPrinter, escape_text, latex, quantity
 
 __all__ = ["robot_derivation", "euler_derivation", "dh_table_latex", "dh_table_text", "WHAT"]
 
@@ -29,6 +29,8 @@ WHAT = ("velocities", "jacobian", "singularities", "statics", "fk")
 
 def dh_table_latex(chain) -> str:
     r"""The chain's DH table as a LaTeX ``tabular`` (in lecture notation).
+
+    Frame names come from the robot file: they are escaped (:func:`symkin.printing.escape_text`).
 
     Examples
     --------
@@ -47,12 +49,13 @@ def dh_table_latex(chain) -> str:
         order = (1, 2, 3, 4)
     lines = [r"\begin{tabular}{c|cccc|c}", r"\hline", "$i$ & " + " & ".join(cols) + r" & joint \\ \hline"]
     for i, link in enumerate(chain.links, start=1):
-        label = link.name if link.name else str(i)
+        label = escape_text(link.name) if link.name else str(i)
+        kind = escape_text(str(link.kind))
         if link.dh is None:
-            lines.append(f"{label} & \\multicolumn{{4}}{{c|}}{{(general joint)}} & {link.kind} \\\\")
+            lines.append(f"{label} & \\multicolumn{{4}}{{c|}}{{(general joint)}} & {kind} \\\\")
             continue
         vals = " & ".join(f"${p.doprint(link.dh[k])}$" for k in order)
-        lines.append(f"{label} & {vals} & {link.kind} \\\\")
+        lines.append(f"{label} & {vals} & {kind} \\\\")
     lines += [r"\hline", r"\end{tabular}"]
     return "\n".join(lines)
 
@@ -117,7 +120,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     doc.heading("Denavit-Hartenberg parameters")
     conv = chain.links[0].dh[0] if chain.links[0].dh else "general"
     pr = LectureLatexPrinter()
-    doc.paragraph(f"Convention: {conv} DH. Joint variables: "
+    doc.paragraph(f"Convention: {escape_text(str(conv))} DH. Joint variables: "
                   + ", ".join(f"${pr.doprint(q)}$" for q in chain.coordinates) + ".", latex=True,
                   plain=f"Convention: {conv} DH. Joint variables: {', '.join(str(q) for q in chain.coordinates)}.")
     doc.paragraph(dh_table_latex(chain), latex=True, plain=dh_table_text(chain))
@@ -159,11 +162,11 @@ def _jacobian_sections(doc, chain, what, frame):
     if what == "jacobian":
         J = chain.jacobian(frame=j)
         doc.heading(f"Geometric Jacobian [V; omega] of frame {chain.frame_label(N)}, described in frame {chain.frame_label(j)}")
-        doc.equation("{}^{%s}[J]" % chain.frame_label(j), J.matrix, note=f"{count_ops_cse(J.matrix)} ops after CSE")
+        doc.equation(quantity("J", ref=chain.frame_label(j)), J.matrix, note=f"{count_ops_cse(J.matrix)} ops after CSE")
         C = compact_jacobian(chain)
         if C.frame != j:
             doc.heading(f"The most compact description: frame {chain.frame_label(C.frame)}")
-            doc.equation("{}^{%s}[J]" % chain.frame_label(C.frame), C.matrix,
+            doc.equation(quantity("J", ref=chain.frame_label(C.frame)), C.matrix,
                          note=f"{count_ops_cse(C.matrix)} ops after CSE")
         return
     if what == "singularities":
@@ -248,6 +251,6 @@ def euler_derivation(seq: str, frame: str = "space", intrinsic: bool = True) -> 
     sing = euler_singularities(axes, a, intrinsic)
     doc.heading("Singular set of E")
     for s in sing:
-        doc.equation(r"\det[E] = 0 \Leftrightarrow " + sp.latex(s.factor), sp.S.Zero,
+        doc.equation(r"\det[E] = 0 \Leftrightarrow " + latex(s.factor, compact=False), sp.S.Zero,
                      note=f"{s.variables[0]} in {sp.sstr(s.values)}" if s.values is not None else None)
     return doc

@@ -86,7 +86,7 @@ class Derivation:
     # -- building ---------------------------------------------------------
     def heading(self, text: str) -> None:
         """Start a section (plain text)."""
-        self._blocks.append(_Text(escape_text(text) if isinstance(text, str) else _bad(text), True))
+        self._blocks.append(_Text(escape_text(text) if isinstance(text, str) else _bad(text), True, text))
 
     def paragraph(self, text: str, latex: bool = False, plain: str | None = None) -> None:
         """A paragraph of plain text (escaped) or, with ``latex=True``, of trusted LaTeX.
@@ -155,12 +155,9 @@ class Derivation:
         plain = LectureLatexPrinter(compact=False)
         rows = []
         for letter, idx, arg in sorted(printer.used, key=lambda u: (len(u[1]), u[1], u[0])):
-            fn = r"\cos" if letter == "c" else r"\sin"
-            a = plain.doprint(arg)
-            body = f"{fn}({a})" if isinstance(arg, sp.Add) else f"{fn}{a}"
-            rows.append(f"  {letter}_{{{idx}}} &= {body}")
+            rows.append(f"${letter}_{{{idx}}} = {_function_of(letter, plain.doprint(arg), isinstance(arg, sp.Add))}$")
         return ["\\paragraph{Notation.} Sines and cosines of joint angles and their sums are abbreviated: "
-                + ", ".join("$" + r.strip().replace("&", "") + "$" for r in rows) + ".", ""]
+                + ", ".join(rows) + ".", ""]
 
     def to_latex(self) -> str:
         """A complete, standalone LaTeX document (compiles with ``pdflatex``)."""
@@ -172,6 +169,8 @@ class Derivation:
             r"\usepackage{amsmath,amssymb}",
             r"\allowdisplaybreaks",
             r"\setcounter{MaxMatrixCols}{20}",
+            # SymPy prints a name ending in "scr" with \mathscr (mathrsfs, whose fonts are often missing)
+            r"\providecommand{\mathscr}[1]{\mathcal{#1}}",
             f"\\title{{{escape_text(self.title)}}}",
             f"\\author{{{escape_text(self.author or 'symkin')}}}",
             r"\date{}",
@@ -196,7 +195,7 @@ class Derivation:
         for b in self._blocks:
             if isinstance(b, _Text):
                 if b.heading:
-                    out += ["", _unescape(b.text), "-" * len(_unescape(b.text))]
+                    out += ["", b.plain, "-" * len(b.plain)]
                 else:
                     out.append(b.plain if b.plain is not None else b.text)
                 continue
@@ -247,12 +246,13 @@ def _bad(x):
     raise TypeError(f"a heading must be a string, not {type(x).__name__}")
 
 
-def _unescape(s: str) -> str:
-    for a, b in ((r"\textbackslash{}", "\\"), (r"\textasciitilde{}", "~"), (r"\textasciicircum{}", "^")):
-        s = s.replace(a, b)
-    for ch in "{}$%#&_":
-        s = s.replace("\\" + ch, ch)
-    return s
+def _function_of(letter: str, arg: str, is_sum: bool) -> str:
+    r"""``\cos`` or ``\sin`` of a printed argument: ``\cos\theta_{1}``, ``\cos q_{1}``, ``\sin(q_{1} + q_{2})``."""
+    fn = r"\cos" if letter == "c" else r"\sin"
+    if is_sum:
+        return f"{fn}({arg})"
+    # a letter right after \cos would make one control word (\cosq): separate them
+    return f"{fn}{arg}" if arg[:1] in ("\\", "{", "(") else f"{fn} {arg}"
 
 
 def _check_braces(s: str) -> None:

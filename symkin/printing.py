@@ -10,8 +10,10 @@ subclass (no global switches, no monkeypatching) that prints
 
 Frame-annotated names (``{}^{0}_{i}[R]``, ``{}^{i}\omega_{i}``,
 ``{}^{i}\mathbf{V}_{i}``, ``{}^{0}_{i}[\Omega]_R``, ``\omega^{s}``) come from
-:func:`quantity`. User symbol names that would break LaTeX (braces,
-backslashes, ``$ % # & ~``) are escaped.
+:func:`quantity`. Symbol names are printed by :func:`name_latex`: any part of a name that is
+not letters and digits (braces, backslashes, ``$ % # & ~``, unicode) is
+typeset literally, never run as LaTeX; :func:`escape_text` does the same
+for plain text.
 
 References
 ----------
@@ -31,6 +33,7 @@ Examples
 from __future__ import annotations
 
 import re
+import unicodedata
 
 import sympy as sp
 from sympy.printing.conventions import split_super_sub
@@ -38,36 +41,197 @@ from sympy.printing.latex import LatexPrinter, translate
 
 from .coords import Coordinate
 
-__all__ = ["LectureLatexPrinter", "latex", "quantity", "escape_text", "compact_index", "as_printable"]
+__all__ = ["LectureLatexPrinter", "SafeLatexPrinter", "latex", "quantity", "escape_text", "escape_math",
+           "name_latex", "compact_index", "as_printable"]
 
-_BAD_CHARS = {"{": r"\{", "}": r"\}", "\\": r"\backslash{}", "$": r"\$", "%": r"\%",
-              "#": r"\#", "&": r"\&", "~": r"\sim{}"}
+# -- escaping: any text a user or a file chose, as harmless LaTeX -------------
+# Nothing from a name is ever emitted as a control sequence: letters, digits
+# and a few punctuation marks pass, LaTeX's specials become their escaped
+# forms, Greek letters their commands, accented Latin letters an accent on the
+# letter, and anything else (other scripts, symbols, control characters) its
+# code point, e.g. ``<U+4E2D>``. The result compiles with plain pdflatex.
+
+_GREEK = {
+    "α": r"\alpha", "β": r"\beta", "γ": r"\gamma", "δ": r"\delta", "ε": r"\epsilon", "ζ": r"\zeta",
+    "η": r"\eta", "θ": r"\theta", "ι": r"\iota", "κ": r"\kappa", "λ": r"\lambda", "μ": r"\mu",
+    "µ": r"\mu", "ν": r"\nu", "ξ": r"\xi", "ο": "o", "π": r"\pi", "ρ": r"\rho", "σ": r"\sigma",
+    "ς": r"\varsigma", "τ": r"\tau", "υ": r"\upsilon", "φ": r"\phi", "χ": r"\chi", "ψ": r"\psi",
+    "ω": r"\omega", "ϑ": r"\vartheta", "ϕ": r"\varphi", "ϖ": r"\varpi", "ϱ": r"\varrho",
+    "ϵ": r"\varepsilon", "ϰ": r"\varkappa",
+    "Γ": r"\Gamma", "Δ": r"\Delta", "Θ": r"\Theta", "Λ": r"\Lambda", "Ξ": r"\Xi", "Π": r"\Pi",
+    "Σ": r"\Sigma", "Υ": r"\Upsilon", "Φ": r"\Phi", "Ψ": r"\Psi", "Ω": r"\Omega",
+    **{g: r"\mathrm{%s}" % l for g, l in zip("ΑΒΕΖΗΙΚΜΝΟΡΤΧ", "ABEZHIKMNOPTX")},
+}
+_MATH_ACCENTS = {"\u0300": r"\grave", "\u0301": r"\acute", "\u0302": r"\hat", "\u0303": r"\tilde",
+                 "\u0304": r"\bar", "\u0306": r"\breve", "\u0307": r"\dot", "\u0308": r"\ddot",
+                 "\u030a": r"\mathring", "\u030c": r"\check"}
+_TEXT_ACCENTS = {"\u0300": "\\`", "\u0301": "\\'", "\u0302": "\\^", "\u0303": "\\~", "\u0304": "\\=",
+                 "\u0306": r"\u", "\u0307": r"\.", "\u0308": '\\"', "\u030a": r"\r", "\u030b": r"\H",
+                 "\u030c": r"\v", "\u0327": r"\c"}
+_ALNUM = re.compile(r"[A-Za-z0-9]+\Z")
+_MATH_PASS = set("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789.,;:!?()[]/*+-=<>|'\"@`")
+_MATH_SPECIAL = {"\\": r"\backslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "%": r"\%", "#": r"\#",
+                 "&": r"\&", "_": r"\_", "~": r"\sim{}", "^": r"\hat{}", " ": "\\ "}
+_TEXT_LETTERS = {"ß": r"\ss{}", "æ": r"\ae{}", "Æ": r"\AE{}", "œ": r"\oe{}", "Œ": r"\OE{}", "ø": r"\o{}",
+                 "Ø": r"\O{}", "ł": r"\l{}", "Ł": r"\L{}", "ı": r"\i{}"}
+_TEXT_SPECIAL = {"\\": r"\textbackslash{}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
+                 "<": r"\ensuremath{<}", ">": r"\ensuremath{>}", "|": r"\ensuremath{|}",
+                 **{c: "\\" + c for c in "{}$%#&_"}}
+_RATE_ACCENTS = {1: r"\dot{%s}", 2: r"\ddot{%s}", 3: r"\dddot{%s}", 4: r"\ddddot{%s}"}  # as Coordinate's
+_ACCENT = re.compile(r"\\(?:grave|acute|hat|tilde|bar|breve|dot|ddot|dddot|ddddot|check|mathring|vec)\{")
+_CONTROL_WORD_END = re.compile(r"\\[A-Za-z]+\Z")
+
+
+def _accented(ch: str, accents: dict) -> str | None:
+    """``é`` → ``\\acute{e}`` (or ``\\'{e}``): an ASCII letter under known accents, else None."""
+    d = unicodedata.normalize("NFD", ch)
+    if len(d) < 2 or not ("A" <= d[0] <= "Z" or "a" <= d[0] <= "z") or any(m not in accents for m in d[1:]):
+        return None
+    out = d[0]
+    for m in d[1:]:
+        out = "%s{%s}" % (accents[m], out)
+    return out
+
+
+def _math_char(ch: str, accents: bool = True) -> str:
+    """One character in math mode; ``accents=False``: code points instead of ``\\acute{e}``, ``\\hat{}``."""
+    if ch in _MATH_PASS:
+        return ch
+    if ch in _MATH_SPECIAL and (accents or ch != "^"):
+        return _MATH_SPECIAL[ch]
+    return (_GREEK.get(ch) or (accents and _accented(ch, _MATH_ACCENTS))
+            or r"\langle\mathrm{U{+}%04X}\rangle" % ord(ch))
+
+
+def _join(parts) -> str:
+    """Concatenate LaTeX pieces so that no control word runs into a following letter."""
+    out = ""
+    for p in parts:
+        if p and out and _CONTROL_WORD_END.search(out) and p[0].isalpha():
+            out += " "
+        out += p
+    return out
+
+
+def escape_math(s: str) -> str:
+    r"""Any string as harmless, upright math-mode LaTeX (``\mathrm{...}``).
+
+    LaTeX's specials are escaped, Greek letters become their commands,
+    accented Latin letters an accent (``é`` → ``\acute{e}``) and any other
+    character its code point; nothing in ``s`` can become a control sequence.
+
+    Parameters
+    ----------
+    s : str
+
+    Returns
+    -------
+    str
+        ``""`` for the empty string, else ``\mathrm{...}``.
+
+    Examples
+    --------
+    >>> from symkin.printing import escape_math
+    >>> print(escape_math(r"\input{x}"))
+    \mathrm{\backslash{}input\{x\}}
+    >>> print(escape_math("θ_é"))
+    \mathrm{\theta\_\acute{e}}
+    """
+    if not isinstance(s, str):
+        raise TypeError(f"expected a string, got {type(s).__name__}")
+    return _escape_math(s)
+
+
+def _escape_math(s: str, accents: bool = True) -> str:
+    return r"\mathrm{%s}" % _join(_math_char(ch, accents) for ch in s) if s else ""
+
+
+def _piece(p: str, accents: bool = True) -> str:
+    """One part of a name (base, subscript or superscript) as safe math LaTeX."""
+    if not p:
+        return ""
+    if _ALNUM.match(p):
+        return translate(p)  # SymPy's own: greek words, modifiers (xdot, xhat); letters and digits only
+    if len(p) == 1 and p.isalpha():
+        return _math_char(p, accents)
+    return _escape_math(p, accents)
+
+
+def _base(p: str, accents: bool = True) -> str:
+    """The base of a name; SymPy's ``xprime`` → ``{x}'`` is braced, so a subscript and a power can follow."""
+    out = _piece(p, accents)
+    return "{%s}" % out if out.endswith("'") else out
+
+
+def name_latex(name: str, style: str = "plain") -> str:
+    r"""A symbol name as math-mode LaTeX, by SymPy's conventions, made safe.
+
+    ``theta_1`` → ``\theta_{1}`` and ``x__2`` → ``x^{2}`` as in
+    ``sympy.latex``; any part of the name that is not letters and digits is
+    typeset literally through :func:`escape_math`, so a name from a file
+    (``\input{/etc/hosts}``, ``a}\write18{``) never runs as LaTeX.
+
+    Parameters
+    ----------
+    name : str
+    style : {"plain", "bold"}
+
+    Examples
+    --------
+    >>> from symkin.printing import name_latex
+    >>> name_latex("theta_1"), name_latex("θ_1"), name_latex("phi__b")
+    ('\\theta_{1}', '\\theta_{1}', '\\phi^{b}')
+    >>> print(name_latex(r"a}\write18{"))
+    \mathrm{a\}\backslash{}write18\{}
+    """
+    if not isinstance(name, str):
+        raise TypeError(f"expected a string, got {type(name).__name__}")
+    base, supers, subs = split_super_sub(name)
+    out = _base(base)
+    if style == "bold":
+        out = r"\mathbf{%s}" % out
+    if supers:
+        out += "^{%s}" % " ".join(_piece(s) for s in supers)
+    if subs:
+        out += "_{%s}" % " ".join(_piece(s) for s in subs)
+    return out
+
+
+def _text_char(ch: str) -> str:
+    if ch in _TEXT_SPECIAL or ch in _TEXT_LETTERS:
+        return _TEXT_SPECIAL.get(ch) or _TEXT_LETTERS[ch]
+    if " " <= ch <= "~":
+        return ch
+    if ch in "\t\n\r\f\v":
+        return " "
+    g = _GREEK.get(ch)
+    if g:
+        return r"\ensuremath{%s}" % g
+    return _accented(ch, _TEXT_ACCENTS) or r"\ensuremath{\langle}U+%04X\ensuremath{\rangle}" % ord(ch)
 
 
 def escape_text(s: str) -> str:
     r"""Escape a plain string for LaTeX text mode.
+
+    LaTeX's specials are escaped; Greek letters, accented Latin letters and
+    any other character become forms that plain ``pdflatex`` typesets
+    (``\ensuremath{\theta}``, ``\'{e}``, ``<U+4E2D>``); line breaks are spaces.
 
     Examples
     --------
     >>> from symkin.printing import escape_text
     >>> escape_text("a_b & {c}")
     'a\\_b \\& \\{c\\}'
+    >>> print(escape_text(r"\input{x} θ é"))
+    \textbackslash{}input\{x\} \ensuremath{\theta} \'{e}
     """
     if not isinstance(s, str):
         raise TypeError(f"expected a string, got {type(s).__name__}")
-    out = []
-    for ch in s:
-        if ch == "\\":
-            out.append(r"\textbackslash{}")
-        elif ch in "{}$%#&_":
-            out.append("\\" + ch)
-        elif ch == "~":
-            out.append(r"\textasciitilde{}")
-        elif ch == "^":
-            out.append(r"\textasciicircum{}")
-        else:
-            out.append(ch)
-    return "".join(out)
+    return "".join(_text_char(ch) for ch in s)
+
+
+def _has_special(name: str) -> bool:
+    return any(ch in "\\{}$%#&~ " or not ch.isprintable() for ch in name)
 
 
 def _coordinate_index(c) -> str | None:
@@ -75,14 +239,12 @@ def _coordinate_index(c) -> str | None:
     if not isinstance(c, sp.Symbol) or (isinstance(c, Coordinate) and c.order):
         return None
     name = c.base_name if isinstance(c, Coordinate) else c.name
-    if any(ch in name for ch in _BAD_CHARS):
+    if _has_special(name):
         return None
     base, supers, subs = split_super_sub(name)
-    if supers:
+    if supers or not all(subs) or not base:
         return None
-    if subs:
-        return ",".join(translate(s) for s in subs) if len(subs) > 1 else translate(subs[0])
-    return translate(base)
+    return ",".join(_piece(s) for s in subs) if subs else _piece(base)
 
 
 def compact_index(arg) -> str | None:
@@ -117,7 +279,60 @@ def compact_index(arg) -> str | None:
     return "".join(idx)
 
 
-class LectureLatexPrinter(LatexPrinter):
+class SafeLatexPrinter(LatexPrinter):
+    r"""``sympy``'s LaTeX printer, except that symbol names are printed safely.
+
+    Every :class:`~sympy.Symbol` and :class:`symkin.Coordinate` name goes
+    through :func:`name_latex`: names of letters, digits, ``_`` and ``^``
+    print as in ``sympy.latex``; anything else in a name is typeset
+    literally and can never run as a LaTeX command.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin.printing import SafeLatexPrinter
+    >>> print(SafeLatexPrinter().doprint(sp.Symbol(r"\input{x}") + sp.Symbol("theta_1")))
+    \mathrm{\backslash{}input\{x\}} + \theta_{1}
+    """
+
+    def _print(self, expr, **kwargs):
+        # a Coordinate prints itself through ``_latex`` with SymPy's unescaped translate
+        if isinstance(expr, Coordinate):
+            self._print_level += 1
+            try:
+                return self._print_Coordinate(expr)
+            finally:
+                self._print_level -= 1
+        return super()._print(expr, **kwargs)
+
+    def _print_Symbol(self, expr, style="plain"):
+        given = self._settings["symbol_names"].get(expr)
+        return given if given is not None else name_latex(expr.name, style)
+
+    def _print_Coordinate(self, expr):
+        """As ``Coordinate._latex`` (``\\dot{\\theta}_{1}``), with every part of the name escaped."""
+        given = self._settings["symbol_names"].get(expr)
+        if given is not None:
+            return given
+        name, supers, subs = split_super_sub(expr.base_name)
+        core = _base(name)
+        if expr.order in _RATE_ACCENTS and len(_ACCENT.findall(core)) > 1:
+            core = _base(name, accents=False)  # amsmath's \dot fails over two accents side by side
+        sup = [_piece(s) for s in supers]
+        if expr.order in _RATE_ACCENTS:
+            core = _RATE_ACCENTS[expr.order] % core
+        elif expr.order and sup:
+            sup.insert(0, "(%d)" % expr.order)  # one superscript: x_{1}^{(5) b}
+        elif expr.order:
+            core = "%s^{(%d)}" % (core, expr.order)
+        if subs:
+            core += "_{%s}" % " ".join(_piece(s) for s in subs)
+        if sup:
+            core += "^{%s}" % " ".join(sup)
+        return core
+
+
+class LectureLatexPrinter(SafeLatexPrinter):
     r"""LaTeX printer with the lecture's compact notation.
 
     Parameters
@@ -218,12 +433,6 @@ class LectureLatexPrinter(LatexPrinter):
         finally:
             self._settings["order"] = saved
 
-    def _print_Symbol(self, expr, style="plain"):
-        name = expr.name
-        if any(ch in name for ch in _BAD_CHARS):
-            return "".join(_BAD_CHARS.get(ch, ch) for ch in name)
-        return super()._print_Symbol(expr, style)
-
 
 def latex(expr, compact: bool = True, **settings) -> str:
     r"""LaTeX of an expression or matrix in the lecture's notation.
@@ -253,7 +462,7 @@ def latex(expr, compact: bool = True, **settings) -> str:
     if compact:
         printer_expr = as_printable(expr)
         return LectureLatexPrinter(settings).doprint(printer_expr)
-    return sp.latex(as_printable(expr), **settings)
+    return SafeLatexPrinter(settings).doprint(as_printable(expr))
 
 
 def as_printable(expr):
@@ -293,14 +502,13 @@ _KINDS = {
     "omega_b": "\\omega^{b}",
 }
 
-_FRAME_RE = re.compile(r"^[A-Za-z0-9]+$")
-
 
 def _frame(x) -> str:
+    """A frame label (letters and digits, as ``SerialChain.frame_label`` gives) as safe LaTeX."""
     s = str(x)
-    if not _FRAME_RE.match(s):
+    if not s.isalnum():
         raise ValueError(f"frame label {x!r} must be letters and digits (e.g. 3 or Tool)")
-    return s
+    return s if s.isascii() else _join(_math_char(ch) for ch in s)
 
 
 def quantity(kind: str, i=None, ref=None) -> str:
@@ -310,7 +518,7 @@ def quantity(kind: str, i=None, ref=None) -> str:
     ----------
     kind : {"R", "T", "Omega_R", "Omega_L", "omega", "V", "O", "J", "omega_s", "omega_b"}
     i : int or str
-        The moving frame (``3``, ``"Tool"``).
+        The moving frame (``3``, ``"Tool"``): letters and digits only.
     ref : int or str, optional
         The frame of reference or description; defaults to ``0`` for
         rotations and transforms and to ``i`` for ``omega``/``V``.
@@ -320,6 +528,8 @@ def quantity(kind: str, i=None, ref=None) -> str:
     >>> from symkin.printing import quantity
     >>> quantity("R", 3), quantity("omega", 2), quantity("V", "Tool", 0)
     ('{}^{0}_{3}[R]', '{}^{2}\\omega_{2}', '{}^{0}\\mathbf{V}_{Tool}')
+    >>> quantity("T", "θ2", "中")  # a URDF link name: non-ASCII letters are escaped
+    '{}^{\\langle\\mathrm{U{+}4E2D}\\rangle}_{\\theta2}[T]'
     """
     if kind not in _KINDS:
         raise ValueError(f"unknown quantity {kind!r}; expected one of {', '.join(_KINDS)}")

@@ -75,10 +75,13 @@ def test_quantities():
 
 
 @pytest.mark.parametrize("name,expected", [
-    ("a{b", r"a\{b"),
-    ("x\\y", r"x\backslash{}y"),
-    ("p$q", r"p\$q"),
-    ("m%n", r"m\%n"),
+    ("a{b", r"\mathrm{a\{b}"),
+    ("x\\y", r"\mathrm{x\backslash{}y}"),
+    ("p$q", r"\mathrm{p\$q}"),
+    ("m%n", r"\mathrm{m\%n}"),
+    ("\\input{x}", r"\mathrm{\backslash{}input\{x\}}"),
+    ("a}\\write18{", r"\mathrm{a\}\backslash{}write18\{}"),
+    ("q_1%", r"q_{\mathrm{1\%}}"),
 ])
 def test_hostile_symbol_names_are_escaped(name, expected):
     assert latex(sp.Symbol(name)) == expected
