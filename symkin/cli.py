@@ -7,12 +7,16 @@ Sub-commands
     (eqs. 6 and 8) and print them as text and LaTeX.
 ``symkin robots``
     List the robot catalogue.
-``symkin derive [ROBOT] [--what velocities|jacobian|singularities|statics|fk] [--frame N] [--format text|latex|python|c] [-o FILE]``
-    Closed forms for a catalogue robot or a robot file (``.toml``,
-    ``.urdf``); with no ROBOT, the lecture's planar 3R.
-``symkin derive euler SEQ [--frame space|body] [--extrinsic] [--format text|latex] [-o FILE]``
+``symkin derive [ROBOT] [--what velocities|jacobian|singularities|statics|fk] [--frame N] [--format text|latex|python|c] [--tip LINK] [-o FILE|DIR/]``
+    Closed forms for a catalogue robot (serial, or closed: ``five-bar``,
+    ``3-rpr``, ...) or a robot file (``.toml``, ``.urdf``; ``--tip`` picks
+    a branched URDF's branch); with no ROBOT, the lecture's planar 3R.
+``symkin derive euler SEQ [--frame space|body] [--extrinsic] [--format text|latex|python|c] [-o FILE|DIR/]``
     ω = E (rates) for any of the twelve Euler sequences, with det E's
-    singular set.
+    singular set; ``python``/``c`` write ω(angles, rates) as code.
+
+``-o DIR/`` writes ``DIR/<robot>_<what>.<ext>`` (code: named after the
+function); ``-o`` never overwrites the robot file it read.
 
 Exit codes: 0 success, 2 usage error, 1 failure. Errors are one line on
 stderr (``--debug`` shows the traceback).
@@ -30,6 +34,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 
 import sympy as sp
@@ -105,6 +110,10 @@ class _Progress:
             sys.stderr.flush()
 
 
+_EXT = {"text": ".txt", "latex": ".tex", "python": ".py", "c": ".c"}
+_SERIAL_WHAT = ("velocities", "jacobian", "singularities", "statics", "fk")
+
+
 def _emit(doc, fmt: str, output: str | None) -> None:
     if fmt == "latex":
         if output:
@@ -116,97 +125,197 @@ def _emit(doc, fmt: str, output: str | None) -> None:
     _write_or_print(doc.to_text() + "\n", output)
 
 
+def _ident(name: str) -> str:
+    """A C/Python identifier (and file stem) made of a robot's name."""
+    base = re.sub(r"[^A-Za-z0-9_]", "_", name).strip("_") or "robot"
+    return "robot_" + base if base[0].isdigit() else base
+
+
+def _output(output: str | None, stem: str, fmt: str, source: str | None = None) -> str | None:
+    """Where ``-o`` writes: the file itself, ``DIR/STEM.ext`` for a directory, never the robot file read."""
+    if not output:
+        return None
+    if output.endswith(("/", os.sep)) or os.path.isdir(output):
+        if not os.path.isdir(output):
+            raise _Usage(f"-o {output}: no such directory")
+        output = os.path.join(output, stem + _EXT[fmt])
+    paths = [output] if fmt != "c" else [os.path.splitext(output)[0] + e for e in (".c", ".h")]
+    for p in paths:
+        if source and os.path.exists(p) and os.path.samefile(p, source):
+            raise _Usage(f"-o {output} would overwrite the input robot file {source}; choose another output")
+    return output
+
+
+def _derive_euler(args) -> int:
+    from .coords import dot
+    from .derive import euler_derivation
+    from .rotation import parse_sequence
+
+    if not args.sequence:
+        raise _Usage("derive euler needs a sequence, e.g. symkin derive euler ZYZ")
+    frame = args.frame or "space"
+    if frame not in ("space", "body"):
+        raise _Usage(f"for Euler angles --frame is 'space' or 'body', not {frame!r}")
+    if args.what not in (None, "velocities"):
+        raise _Usage(f"for Euler angles --what is only 'velocities' (omega = E q_dot and the singular set "
+                     f"of E; the default), not {args.what!r}")
+    if args.tip is not None:
+        raise _Usage("--tip chooses a branch of a URDF robot file; Euler angles have none")
+    intrinsic = not args.extrinsic
+    angles, omega, _, _ = _euler_result(args.sequence, frame, intrinsic)
+    axes = "".join(parse_sequence(args.sequence)).lower()
+    stem = f"euler_{axes}_{'' if intrinsic else 'extrinsic_'}omega_{frame}"
+    output = _output(args.output, stem, args.format)
+    if args.format in ("python", "c"):  # omega = E(angles) rates, as code
+        _write_code(stem, [angles, dot(angles)], omega, {}, args.format, output)
+        return 0
+    _emit(euler_derivation(args.sequence, frame, intrinsic), args.format, output)
+    return 0
+
+
 def _cmd_derive(args) -> int:
-    from .derive import euler_derivation, robot_derivation
+    from .derive import robot_derivation
 
     target = args.target or "planar-3r"
     if target == "euler":
-        if not args.sequence:
-            raise _Usage("derive euler needs a sequence, e.g. symkin derive euler ZYZ")
-        frame = args.frame or "space"
-        if frame not in ("space", "body"):
-            raise _Usage(f"for Euler angles --frame is 'space' or 'body', not {frame!r}")
-        _emit(euler_derivation(args.sequence, frame, not args.extrinsic), args.format, args.output)
-        return 0
+        return _derive_euler(args)
     if args.sequence:
         raise _Usage(f"unexpected argument {args.sequence!r} after the robot name")
+    if args.extrinsic:
+        raise _Usage("--extrinsic is for Euler angles: symkin derive euler SEQ --extrinsic")
     from . import parallel
 
-    mech = parallel.get(target.lower())() if target.lower() in parallel.CATALOGUE else _robot(target)
+    mech, source = _robot(target, args.tip)
     if isinstance(mech, parallel.ClosedLoop):
         what = args.what or "jacobian"
         if what not in parallel.WHAT:
             raise _Usage(f"for a parallel mechanism --what is one of {', '.join(parallel.WHAT)}, not {what!r}")
         if args.format not in ("text", "latex"):
-            raise _Usage("parallel mechanisms are derived as --format text or latex")
-        _emit(parallel.derivation(mech, what), args.format, args.output)
+            raise _Usage(f"parallel mechanisms are derived as --format text or latex, not {args.format}")
+        if args.frame is not None:
+            raise _Usage("--frame is for serial robots and Euler angles, not parallel mechanisms")
+        output = _output(args.output, f"{_ident(mech.name)}_{what}", args.format, source)
+        _emit(parallel.derivation(mech, what), args.format, output)
         return 0
     chain = mech
-    args.what = args.what or "velocities"
-    if args.what not in ("velocities", "jacobian", "singularities", "statics", "fk"):
-        raise _Usage(f"for a serial robot --what is velocities, jacobian, singularities, statics or fk, not {args.what!r}")
+    what = args.what or "velocities"
+    if what not in _SERIAL_WHAT:
+        raise _Usage(f"for a serial robot --what is velocities, jacobian, singularities, statics or fk, not {what!r}")
     frame = None
     if args.frame is not None:
         try:
             frame = int(args.frame)
         except ValueError:
             raise _Usage(f"--frame for a robot is a frame number, not {args.frame!r}") from None
+        chain._check_index(frame)
     show = args.progress or sys.stderr.isatty()
     progress = _Progress(f"deriving {chain.name}", show)
     if args.format in ("python", "c"):
-        _emit_code(chain, args.what, frame, args.format, args.output, progress)
+        _emit_code(chain, what, frame, args.format, args.output, progress, source)
         return 0
-    doc = robot_derivation(chain, args.what, frame, progress=progress)
-    _emit(doc, args.format, args.output)
+    output = _output(args.output, f"{_ident(chain.name)}_{what}", args.format, source)
+    _emit(robot_derivation(chain, what, frame, progress=progress), args.format, output)
     return 0
 
 
-def _robot(target: str):
-    """A catalogue name, or a robot file (.toml, .urdf)."""
-    import os
+def _robot(target: str, tip: str | None):
+    """``(mechanism, file or None)``: a catalogue name (serial or closed), or a robot file (.toml, .urdf)."""
+    from .parallel_catalogue import get as closed
+    from .robots import get as serial
 
-    from .robotfile import load
-    from .robots import CATALOGUE, get
-
-    if target.lower().replace("_", "-") in CATALOGUE:
-        return get(target)
+    try:
+        mech = serial(target)
+    except KeyError as exc:
+        unknown = exc.args[0]
+        try:
+            mech = closed(target)()
+        except KeyError:
+            mech = None
+    if mech is not None:
+        if tip is not None:
+            raise _Usage(f"--tip chooses a branch of a URDF robot file; {target!r} is a catalogue robot")
+        return mech, None
     if os.path.splitext(target)[1].lower() in (".toml", ".urdf", ".xml") or os.path.exists(target):
-        return load(target)
-    raise _Usage(f"unknown robot {target!r}: not a catalogue name ({', '.join(sorted(CATALOGUE))}) "
-                 "nor a .toml/.urdf file")
+        return _load(target, tip), target
+    raise _Usage(f"{unknown}; or a .toml/.urdf robot file")
 
 
-def _emit_code(chain, what, frame, fmt, output, progress):
+def _urdf_links(path):
+    """``(links, leaves)`` of a URDF that :func:`symkin.robotfile.from_urdf` has already accepted."""
+    import xml.etree.ElementTree as ET
+
+    from .expressions import read_text
+
+    root = ET.fromstring(read_text(path))
+    links = [l.get("name") for l in root.findall("link")]
+    parents = {p.get("link") for p in root.findall("joint/parent")}
+    return links, [l for l in links if l not in parents]
+
+
+def _load(path: str, tip: str | None):
+    from .robotfile import RobotFileError, from_urdf, load
+
+    if tip is None:
+        try:
+            return load(path)
+        except RobotFileError as exc:
+            if "pass tip=" not in str(exc):
+                raise
+            leaves = ", ".join(_urdf_links(path)[1])
+            raise RobotFileError(f"{path}: {str(exc).split(';')[0]}: choose a branch with --tip LINK "
+                                 f"(a leaf link: {leaves})") from None
+    if os.path.splitext(path)[1].lower() not in (".urdf", ".xml"):
+        raise _Usage(f"--tip chooses a branch of a URDF robot file; {path} is not a .urdf")
+    if not os.path.isfile(path):
+        raise OSError(f"no such robot file: {path!r}")
+    chain = from_urdf(path, tip=tip)
+    links = _urdf_links(path)[0]
+    if tip not in links:
+        raise RobotFileError(f"{path}: --tip {tip!r} is not a link of the URDF (links: {', '.join(links)})")
+    return chain
+
+
+def _emit_code(chain, what, frame, fmt, output, progress, source=None):
     """Generated code for FK, the Jacobian or the last frame's twist."""
-    import re
-
-    from .codegen import c_code, python_code
-
     N = chain.n_frames
     j = 0 if frame is None else chain._check_index(frame)
-    base = re.sub(r"\W", "_", chain.name).strip("_") or "robot"
+    kind = {"fk": "fk", "jacobian": "jacobian", "velocities": "twist"}.get(what)
+    if kind is None:
+        raise _Usage(f"--format {fmt} writes code for --what fk, jacobian or velocities, not {what}")
+    name = f"{_ident(chain.name)}_{kind}"
+    output = _output(output, name, fmt, source)
     if what == "fk":
-        name, args, expr = f"{base}_fk", [chain.coordinates], chain.transform(N, j)
+        args, expr = [chain.coordinates], chain.transform(N, j)
     elif what == "jacobian":
         chain.link_velocities(progress=progress)
-        name, args, expr = f"{base}_jacobian", [chain.coordinates], chain.jacobian(frame=j).matrix
-    elif what == "velocities":
+        args, expr = [chain.coordinates], chain.jacobian(frame=j).matrix
+    else:
         vel = chain.link_velocities(progress=progress)
         e = vel[N] if j == N else vel.in_frame(j)[N]
-        name, args, expr = f"{base}_twist", [chain.coordinates, chain.rates], e.twist
-    else:
-        raise _Usage(f"--format {fmt} writes code for --what fk, jacobian or velocities, not {what}")
+        args, expr = [chain.coordinates, chain.rates], e.twist
     params = chain.parameters
+    try:
+        _write_code(name, args, expr, params, fmt, output)
+    except ValueError:
+        missing = sp.ImmutableMatrix(expr).free_symbols - {s for a in args for s in a} - set(params)
+        if not (missing and source):
+            raise
+        names = ", ".join(sorted(map(str, missing)))
+        raise SymkinError(f"{source}: {names} {'has' if len(missing) == 1 else 'have'} no value: code needs "
+                          f"numbers, so add {'it' if len(missing) == 1 else 'them'} to the file's [values] "
+                          "table") from None
+
+
+def _write_code(name, args, expr, params, fmt, output):
+    from .codegen import c_code, python_code
+
     if fmt == "python":
-        text = python_code(name, args, expr, params)
-        _write_or_print(text, output)
+        _write_or_print(python_code(name, args, expr, params), output)
         return
     c, h = c_code(name, args, expr, params)
     if output:
-        import os
         stem = os.path.splitext(output)[0]
-        h_name = os.path.basename(stem) + ".h"
-        c = c.replace(f'#include "{name}.h"', f'#include "{h_name}"')
+        c = c.replace(f'#include "{name}.h"', f'#include "{os.path.basename(stem)}.h"')
         _write_or_print(c, stem + ".c")
         _write_or_print(h, stem + ".h")
     else:
@@ -243,8 +352,21 @@ class _Usage(Exception):
     """A usage error: exit code 2."""
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse whose errors are one line (``symkin: usage error: ...``), not usage plus message."""
+
+    def error(self, message):
+        raise _Usage(f"{message} (see {self.prog} --help)")
+
+
+def _line(exc) -> str:
+    """An exception's message on one line (a KeyError's without its quotes)."""
+    msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+    return " ".join(str(msg).split()) or type(exc).__name__
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="symkin",
         description="Symbolic velocity kinematics of manipulators, in the lecture's notation.",
     )
@@ -273,10 +395,14 @@ def _parser() -> argparse.ArgumentParser:
                           "parallel mechanisms: jacobian (default), constraints, singularities, all")
     der.add_argument("--frame", help="robot: frame number to describe the last frame's velocity in; "
                                      "euler: space or body")
+    der.add_argument("--tip", metavar="LINK", help="URDF robot file with branches: the link the chain ends at")
     der.add_argument("--extrinsic", action="store_true", help="Euler angles about fixed axes")
     der.add_argument("--format", choices=("text", "latex", "python", "c"), default="text",
-                     help="text or LaTeX document; python or c: generated code (fk, jacobian, velocities)")
-    der.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of standard output")
+                     help="text or LaTeX document; python or c: generated code (fk, jacobian, velocities; "
+                          "Euler angles: omega from angles and rates)")
+    der.add_argument("-o", "--output", metavar="FILE",
+                     help="write to FILE (c: FILE.c and FILE.h) instead of standard output; "
+                          "DIR/: a file named after the robot in DIR; never the robot file read")
     der.add_argument("--progress", action="store_true", help="show progress even when stderr is not a terminal")
     der.set_defaults(func=_cmd_derive)
     return p
@@ -287,15 +413,18 @@ def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     try:
         args = parser.parse_args(argv)
-    except SystemExit as exc:
+    except SystemExit as exc:  # --help, --version
         return int(exc.code or 0)
+    except _Usage as exc:
+        sys.stderr.write(f"symkin: usage error: {_line(exc)}\n")
+        return 2
     if getattr(args, "func", None) is None:
         (getattr(args, "parser", None) or parser).print_help()
         return 2
     try:
         return args.func(args)
     except _Usage as exc:
-        sys.stderr.write(f"symkin: usage error: {exc}\n")
+        sys.stderr.write(f"symkin: usage error: {_line(exc)}\n")
         return 2
     except KeyboardInterrupt:
         sys.stderr.write("symkin: interrupted\n")
@@ -309,7 +438,12 @@ def main(argv: list[str] | None = None) -> int:
     except (SymkinError, ValueError, TypeError, OSError) as exc:
         if args.debug:
             raise
-        sys.stderr.write(f"symkin: error: {exc}\n")
+        sys.stderr.write(f"symkin: error: {_line(exc)}\n")
+        return 1
+    except Exception as exc:  # a bug: still one line; --debug shows the traceback
+        if args.debug:
+            raise
+        sys.stderr.write(f"symkin: error: {type(exc).__name__}: {_line(exc)} (symkin --debug ... shows where)\n")
         return 1
 
 

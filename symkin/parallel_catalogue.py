@@ -239,11 +239,40 @@ def stewart_gough(numeric: bool = False, base_points=None, platform_points=None)
 CATALOGUE = {"four-bar": four_bar, "five-bar": five_bar, "3-rpr": three_rpr, "stewart": stewart_gough}
 
 
+#: Other spellings :func:`get` accepts (after lower-casing, ``_`` and spaces → ``-``);
+#: names also match with their hyphens left out (``fourbar``, ``3rpr``).
+ALIASES = {"4-bar": "four-bar", "5-bar": "five-bar", "stewart-gough": "stewart", "gough-stewart": "stewart",
+           "gough": "stewart", "hexapod": "stewart", "stewart-platform": "stewart", "rpr": "3-rpr"}
+
+
 def get(name: str):
-    """A catalogue constructor by name (``"four-bar"``, ``"five-bar"``, ``"3-rpr"``, ``"stewart"``)."""
-    key = str(name).lower().replace("_", "-")
-    key = {"fourbar": "four-bar", "5-bar": "five-bar", "fivebar": "five-bar", "3rpr": "3-rpr",
-           "stewart-gough": "stewart", "gough-stewart": "stewart"}.get(key, key)
-    if key not in CATALOGUE:
-        raise KeyError(f"unknown mechanism {name!r}; the catalogue has {', '.join(sorted(CATALOGUE))}")
-    return CATALOGUE[key]
+    """A catalogue constructor by name (``"four-bar"``, ``"five-bar"``, ``"3-rpr"``, ``"stewart"``).
+
+    Raises
+    ------
+    KeyError
+        For an unknown name: the message suggests the closest names of
+        this catalogue and of the serial robots (:mod:`symkin.robots`).
+
+    Examples
+    --------
+    >>> get("5-bar").__name__
+    'five_bar'
+    """
+    import difflib
+
+    key = "-".join(str(name).lower().replace("_", " ").replace("-", " ").split())
+    flat = {k.replace("-", ""): k for k in [*CATALOGUE, *ALIASES]}
+    key = flat.get(key.replace("-", ""), key)
+    key = ALIASES.get(key, key)
+    if key in CATALOGUE:
+        return CATALOGUE[key]
+    from .robots import CATALOGUE as SERIAL
+
+    if key in SERIAL:
+        raise KeyError(f"{name!r} is a serial robot, not a closed-loop mechanism: use symkin.robots.get({key!r})")
+    names = {**{k: k for k in [*CATALOGUE, *SERIAL]}, **ALIASES}
+    near = dict.fromkeys(names[k] for k in difflib.get_close_matches(key, list(names), n=3, cutoff=0.5))
+    hint = f"did you mean {' or '.join(near)}? " if near else ""
+    raise KeyError(f"unknown mechanism {name!r}; {hint}the catalogue has {', '.join(sorted(CATALOGUE))}; "
+                   f"serial robots: {', '.join(sorted(SERIAL))}")

@@ -284,16 +284,47 @@ CATALOGUE = {
 }
 
 
+#: Other spellings :func:`get` accepts (after lower-casing, ``_`` and spaces → ``-``);
+#: names also match with their hyphens left out (``planar2r``, ``puma-560``).
+ALIASES = {"franka": "panda", "franka-panda": "panda", "2r": "planar-2r",
+           "3r": "planar-3r", "wrist": "spherical-wrist", "stanford-arm": "stanford"}
+
+
 def get(name: str, numeric: bool = False) -> SerialChain:
     """A catalogue robot by name (``"puma560"``, ``"planar-3r"``, ...).
+
+    Raises
+    ------
+    KeyError
+        For an unknown name: the message suggests the closest names of
+        this catalogue and of the closed mechanisms (:mod:`symkin.parallel`).
 
     Examples
     --------
     >>> from symkin import robots
     >>> robots.get("planar_3r").name
     'planar-3r'
+    >>> robots.get("Puma-560").name
+    'puma560'
+    >>> robots.get("puma")
+    Traceback (most recent call last):
+    ...
+    KeyError: "unknown robot 'puma'; did you mean puma560? the catalogue has ...; closed mechanisms: 3-rpr, five-bar, four-bar, stewart"
     """
-    key = name.lower().replace("_", "-")
-    if key not in CATALOGUE:
-        raise KeyError(f"unknown robot {name!r}; the catalogue has {', '.join(sorted(CATALOGUE))}")
-    return CATALOGUE[key](numeric)
+    import difflib
+
+    key = "-".join(str(name).lower().replace("_", " ").replace("-", " ").split())
+    flat = {k.replace("-", ""): k for k in [*CATALOGUE, *ALIASES]}
+    key = flat.get(key.replace("-", ""), key)
+    key = ALIASES.get(key, key)
+    if key in CATALOGUE:
+        return CATALOGUE[key](numeric)
+    from .parallel_catalogue import CATALOGUE as CLOSED
+
+    if key in CLOSED:
+        raise KeyError(f"{name!r} is a closed-loop mechanism, not a serial robot: use symkin.parallel.get({key!r})")
+    names = {**{k: k for k in [*CATALOGUE, *CLOSED]}, **ALIASES}
+    near = dict.fromkeys(names[k] for k in difflib.get_close_matches(key, list(names), n=3, cutoff=0.5))
+    hint = f"did you mean {' or '.join(near)}? " if near else ""
+    raise KeyError(f"unknown robot {name!r}; {hint}the catalogue has {', '.join(sorted(CATALOGUE))}; "
+                   f"closed mechanisms: {', '.join(sorted(CLOSED))}")
