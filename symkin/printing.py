@@ -496,6 +496,7 @@ _KINDS = {
     "Omega_L": "{}^{%(ref)s}_{%(i)s}[\\Omega]_L",
     "omega": "{}^{%(ref)s}\\omega_{%(i)s}",
     "V": "{}^{%(ref)s}\\mathbf{V}_{%(i)s}",
+    "twist": "{}^{%(ref)s}\\mathbf{t}_{%(i)s}",
     "O": "{}^{%(ref)s}\\mathbf{O}_{%(i)s}",
     "J": "{}^{%(ref)s}[J]",
     "omega_s": "\\omega^{s}",
@@ -516,7 +517,7 @@ def quantity(kind: str, i=None, ref=None) -> str:
 
     Parameters
     ----------
-    kind : {"R", "T", "Omega_R", "Omega_L", "omega", "V", "O", "J", "omega_s", "omega_b"}
+    kind : {"R", "T", "Omega_R", "Omega_L", "omega", "V", "twist", "O", "J", "omega_s", "omega_b"}
     i : int or str
         The moving frame (``3``, ``"Tool"``): letters and digits only.
     ref : int or str, optional

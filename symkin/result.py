@@ -222,6 +222,4 @@ class FrameVector(MatrixResult):
 
         label = self.chain.frame_label(self.frame) if self.chain is not None else self.frame
         ref = self.chain.frame_label(self.described_in) if self.chain is not None and self.described_in else 0
-        if self.quantity == "twist":
-            return r"{}^{%s}\mathbf{t}_{%s}" % (ref, label)
         return quantity(self.quantity, label, ref)
