@@ -17,14 +17,26 @@ shape. Backends:
 
 ``"numpy"``
     SymPy's NumPy printer for batches and its ``math`` printer for a single
-    configuration (no array temporaries: the fast path for one call).
+    configuration (no array temporaries: the fast path for one call). Where
+    ``math`` raises (division by zero, a domain error, an overflow) the
+    configuration is evaluated as a batch of one, so one configuration
+    gives the same inf/nan (and numpy's warning) as a batch.
 ``"c"``
     A small CPython extension generated with SymPy's C printer and compiled
     with the system C compiler (``cc``): a tight loop over the batch,
     vectorised sines and cosines (glibc's libmvec) and OpenMP threads for
     large batches. Optional: it needs a C compiler and Python headers at
     run time, nothing else (no numba/LLVM download); compiled modules are
-    cached by content hash. :func:`c_available` says whether it works here.
+    cached by content hash in an owner-only directory and imported only
+    after their SHA-256 is checked (see :mod:`symkin.cbuild`).
+    :func:`c_available` says whether it works here; without a compiler, or
+    with an unusable cache, it raises one :class:`CompileError`.
+``"c-or-numpy"``
+    ``"c"`` where it works, else ``"numpy"``: the function's ``backend``
+    says which one it got and ``fallback_reason`` why it fell back.
+
+``out=`` must be a C-contiguous, writable float64 array of the result's
+shape that shares no memory with the input.
 
 Examples
 --------
@@ -41,28 +53,16 @@ Examples
 from __future__ import annotations
 
 import functools
-import hashlib
-import importlib.machinery
-import importlib.util
-import os
-import shutil
-import subprocess
-import sys
-import sysconfig
-import tempfile
 from collections.abc import Mapping
 
 import numpy as np
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
-from .errors import ShapeError, SymkinError
+from .cbuild import C_BLOCK, C_FLAGS, CompileError, extension_source, load_extension  # noqa: F401 (C_FLAGS)
+from .errors import ShapeError
 
 __all__ = ["lambdify", "NumericFunction", "c_available", "CompileError", "prepare"]
-
-
-class CompileError(SymkinError, RuntimeError):
-    """The C backend could not compile the generated code."""
 
 
 # ---------------------------------------------------------------------------
@@ -156,6 +156,10 @@ class NumericFunction:
     n_inputs : int
         Number of scalar inputs per configuration.
     backend : str
+        ``"numpy"`` or ``"c"``: the backend in use.
+    fallback_reason : str or None
+        Why ``backend="c-or-numpy"`` fell back to numpy (the
+        :class:`CompileError` message); None otherwise.
     ops : int
         Arithmetic operations of the generated code (after CSE).
     source : str
@@ -170,25 +174,34 @@ class NumericFunction:
         self._one_seq = len(spec) == 1 and spec[0][1] is not None
         self._last = (len(flat),)
         self.n_outputs = len(entries)
-        self.backend = backend
         self.entries = tuple(entries)
         reps, reduced = sp.cse(entries)
         self.cse = (reps, reduced)
         self.ops = int(sum(sp.count_ops(r) for _, r in reps) + sum(sp.count_ops(e) for e in reduced))
         dummies = [sp.Dummy(f"x{i}") for i in range(len(flat))]
         self._dummies = dummies
+        self.fallback_reason = None
+        if backend == "c-or-numpy":
+            try:
+                self._module, self.source = _build_c(self)
+                backend = "c"
+            except CompileError as exc:
+                self.fallback_reason = str(exc)
+                backend = "numpy"
+        elif backend == "c":
+            self._module, self.source = _build_c(self)
+        self.backend = backend
         if backend == "numpy":
-            self._single = sp.lambdify([dummies], [e.xreplace(dict(zip(flat, dummies))) for e in entries],
-                                       modules="math", cse=True)
+            self._math = sp.lambdify([dummies], [e.xreplace(dict(zip(flat, dummies))) for e in entries],
+                                     modules="math", cse=True)
             self._batch = sp.lambdify(dummies, [e.xreplace(dict(zip(flat, dummies))) for e in entries],
                                       modules="numpy", cse=True)
             self._const = [i for i, e in enumerate(entries) if not e.free_symbols]
             self.source = _python_source(self)
         elif backend == "c":
-            self._module, self.source = _build_c(self)
             self._kernel = self._module.eval
         else:
-            raise ValueError(f"unknown backend {backend!r}; expected 'numpy' or 'c'")
+            raise ValueError(f"unknown backend {backend!r}; expected 'numpy', 'c' or 'c-or-numpy'")
 
     # -- argument handling ---------------------------------------------------
     def _pack(self, values):
@@ -216,11 +229,32 @@ class NumericFunction:
             raise ShapeError(f"argument shapes do not broadcast ({shapes})") from None
         return np.concatenate([np.broadcast_to(p, S + p.shape[-1:]) for p in pieces], axis=-1)
 
-    def _check_out(self, out, S):
+    def _check_out(self, out, S, values):
         want = S + self.shape
         if not isinstance(out, np.ndarray) or out.dtype != np.float64 or out.shape != want:
             got = f"{out.dtype} array of shape {out.shape}" if isinstance(out, np.ndarray) else type(out).__name__
             raise ShapeError(f"out must be a float64 array of shape {want}, got {got}")
+        if not (out.flags.c_contiguous and out.flags.aligned):
+            raise ShapeError("out must be C-contiguous")
+        if not out.flags.writeable:
+            raise ShapeError("out must be writable")
+        for v in values:
+            if v.__class__ is np.ndarray and np.may_share_memory(out, v) and np.shares_memory(out, v):
+                raise ShapeError("out must not share memory with the input (results would overwrite inputs "
+                                 "still to be read); pass a separate array")
+        return out
+
+    def _single(self, x):
+        """One configuration (a float64 vector): plain floats, as a batch of one where ``math`` raises."""
+        try:
+            return np.fromiter(self._math(x.tolist()), _F64, self.n_outputs)
+        except (ArithmeticError, ValueError, TypeError):  # 1/0, sqrt(-1), exp(1000), a complex power
+            return self._numpy(x[None], np.empty((1, self.n_outputs)))[0]
+
+    def _numpy(self, x, out):
+        flat = out.reshape(x.shape[:-1] + (self.n_outputs,))  # a view: out is C-contiguous
+        for k, c in enumerate(self._batch(*np.moveaxis(x, -1, 0))):
+            flat[..., k] = c  # constants (0, 1) broadcast here
         return out
 
     def __call__(self, *values, out=None):
@@ -230,12 +264,15 @@ class NumericFunction:
             if self.backend == "c":
                 if out is None:
                     out = np.empty(self.shape)
-                elif not (out.__class__ is np.ndarray and out.shape == self.shape and out.dtype is _F64):
-                    self._check_out(out, ())
-                self._kernel(x, out)  # the C side checks contiguity, writability and the "d" format
+                elif not (out.__class__ is np.ndarray and out.shape == self.shape and out.dtype is _F64
+                          and out.flags.c_contiguous and out.flags.behaved) or np.may_share_memory(out, x):
+                    self._check_out(out, (), values)  # raises, unless only the quick overlap test was unsure
+                if not (x.flags.c_contiguous and x.flags.aligned):
+                    x = np.require(x, _F64, "CA")  # e.g. a column Q[:, i] of a (6, N) batch
+                self._kernel(x, out)
                 return out
             if out is None:
-                return np.fromiter(self._single(x.tolist()), _F64, self.n_outputs).reshape(self.shape)
+                return self._single(x).reshape(self.shape)
         if (x.__class__ is np.ndarray and x.dtype == np.float64 and self._one_seq
                 and x.shape[-1:] == self._last and x.flags.c_contiguous):
             S = x.shape[:-1]  # fast path: one float64 array, already packed
@@ -243,27 +280,20 @@ class NumericFunction:
             x = self._pack(values)
             S = x.shape[:-1]
         if out is not None:
-            self._check_out(out, S)
-            if not out.flags.c_contiguous:
-                raise ShapeError("out must be C-contiguous")
+            self._check_out(out, S, values)
         if self.backend == "c":
-            x = np.ascontiguousarray(x, dtype=np.float64)
+            x = np.require(x, _F64, "CA")
             if out is None:
                 out = np.empty(S + self.shape)
             self._kernel(x, out)
             return out
         if not S:  # one configuration: plain floats, no array temporaries
-            res = np.array(self._single(x.tolist()), dtype=float).reshape(self.shape)
+            res = self._single(x).reshape(self.shape)
             if out is None:
                 return res
             out[...] = res
             return out
-        if out is None:
-            out = np.empty(S + self.shape)
-        flat = out.reshape(S + (self.n_outputs,))  # a view: out is C-contiguous
-        for k, c in enumerate(self._batch(*np.moveaxis(x, -1, 0))):
-            flat[..., k] = c  # constants (0, 1) broadcast here
-        return out
+        return self._numpy(x, np.empty(S + self.shape) if out is None else out)
 
     def __repr__(self):
         ins = ", ".join(n for n, _ in self.spec)
@@ -289,7 +319,10 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) 
         As in ``sympy.lambdify``; a sequence (e.g. ``chain.coordinates``)
         becomes one array argument whose last axis holds its symbols.
     expr : expression, Matrix, or list
-    backend : {"numpy", "c"}
+    backend : {"numpy", "c", "c-or-numpy"}
+        ``"c-or-numpy"`` asks for the C backend and falls back to numpy
+        where it cannot compile (the result's ``backend`` and
+        ``fallback_reason`` say what happened).
     params : mapping, optional
         Values for parameters (link lengths), substituted before code
         generation; keys are symbols or their names.
@@ -304,9 +337,13 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) 
     ------
     ValueError
         If a free symbol is left that is neither an argument nor a parameter.
+    CompileError
+        For ``backend="c"`` without a C compiler, with an unusable cache
+        directory or a failed compilation (one message saying what to do).
     TypeError, ShapeError
-        At call time, for a wrong number of arguments, non-numeric data or
-        shapes that do not broadcast.
+        At call time, for a wrong number of arguments, non-numeric data,
+        shapes that do not broadcast, or an ``out`` of the wrong shape or
+        layout or overlapping the input.
 
     Examples
     --------
@@ -316,6 +353,9 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) 
     >>> f = symkin.lambdify([x], sp.Matrix([[l*sp.cos(x), 0], [0, 1]]), params={"l": 2})
     >>> f(np.array([0.0, np.pi])).round(12).tolist()
     [[[2.0, 0.0], [0.0, 1.0]], [[-2.0, 0.0], [0.0, 1.0]]]
+    >>> g = symkin.lambdify([x], sp.cos(x), backend="c-or-numpy")  # C where it compiles
+    >>> g.backend in ("c", "numpy"), float(g(0.0))
+    (True, 1.0)
     """
     flat, spec, entries, shape = prepare(args, expr, params)
     return NumericFunction(flat, spec, entries, shape, backend)
@@ -390,129 +430,11 @@ def c_block_body(symbols, entries, block: int, n_in: int, n_out: int, indent="  
     return "\n".join(lines)
 
 
-_EXT_TEMPLATE = r"""
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#include <math.h>
-#include <stddef.h>
-#include <string.h>
-
-#define N_IN {n_in}
-#define N_OUT {n_out}
-
-#define BLOCK {block}
-
-static inline void kernel(const double *restrict in, double *restrict out) {{
-{body}
-}}
-
-static void kernel_block(const double *restrict in, double *restrict dst) {{
-    double out[BLOCK * N_OUT];  /* written stridedly in cache, copied out contiguously */
-{block_body}
-    memcpy(dst, out, sizeof out);
-}}
-
-static void run(const double *x, double *y, Py_ssize_t n) {{
-    Py_ssize_t nb = n / BLOCK;
-    #pragma omp parallel for schedule(static) if (n > 8192)
-    for (Py_ssize_t b = 0; b < nb; b++) kernel_block(x + b * BLOCK * N_IN, y + b * BLOCK * N_OUT);
-    for (Py_ssize_t i = nb * BLOCK; i < n; i++) kernel(x + i * N_IN, y + i * N_OUT);
-}}
-
-static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {{
-    if (nargs != 2) {{ PyErr_SetString(PyExc_TypeError, "eval(x, out)"); return NULL; }}
-    Py_buffer bx, by;
-    if (PyObject_GetBuffer(args[0], &bx, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) return NULL;
-    if (PyObject_GetBuffer(args[1], &by, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE | PyBUF_FORMAT) < 0) {{ PyBuffer_Release(&bx); return NULL; }}
-    if (!bx.format || strcmp(bx.format, "d") != 0 || !by.format || strcmp(by.format, "d") != 0) {{
-        PyBuffer_Release(&bx); PyBuffer_Release(&by);
-        PyErr_SetString(PyExc_TypeError, "input and output must be float64 arrays");
-        return NULL;
-    }}
-    Py_ssize_t n = bx.len / (Py_ssize_t)(sizeof(double) * N_IN);
-    if (bx.len != n * (Py_ssize_t)(sizeof(double) * N_IN) || by.len != n * (Py_ssize_t)(sizeof(double) * N_OUT)) {{
-        PyBuffer_Release(&bx); PyBuffer_Release(&by);
-        PyErr_SetString(PyExc_ValueError, "input and output sizes do not match");
-        return NULL;
-    }}
-    const double *x = (const double *)bx.buf;
-    double *y = (double *)by.buf;
-    if (n < BLOCK) {{
-        for (Py_ssize_t i = 0; i < n; i++) kernel(x + i * N_IN, y + i * N_OUT);
-    }} else {{
-        Py_BEGIN_ALLOW_THREADS
-        run(x, y, n);
-        Py_END_ALLOW_THREADS
-    }}
-    PyBuffer_Release(&bx); PyBuffer_Release(&by);
-    Py_RETURN_NONE;
-}}
-
-static PyMethodDef methods[] = {{
-    {{"eval", (PyCFunction)(void (*)(void))eval, METH_FASTCALL, "eval(x, out): evaluate a batch"}},
-    {{NULL, NULL, 0, NULL}}
-}};
-
-static struct PyModuleDef module = {{PyModuleDef_HEAD_INIT, "{modname}", NULL, -1, methods}};
-
-PyMODINIT_FUNC PyInit_{modname}(void) {{ return PyModule_Create(&module); }}
-"""
-
-#: Flags for the C backend. -ffast-math lets GCC call glibc's vectorised
-#: sin/cos (libmvec); kernels have no comparisons, so NaN still propagates.
-C_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-fPIC", "-shared", "-march=native")
-#: Configurations per vectorised block in the C backend.
-C_BLOCK = 16
-
-
-def _compiler():
-    for cc in (os.environ.get("CC"), "cc", "gcc", "clang"):
-        if cc and shutil.which(cc):
-            return shutil.which(cc)
-    return None
-
-
-def _cache_dir():
-    d = os.environ.get("SYMKIN_CACHE") or os.path.join(
-        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "symkin")
-    os.makedirs(d, exist_ok=True)
-    return d
-
-
 def _build_c(fn):
-    cc = _compiler()
-    if cc is None:
-        raise CompileError("the C backend needs a C compiler (cc, gcc or clang) on PATH; use backend='numpy'")
     body = c_kernel_body(fn.symbols, fn.entries)
     block_body = c_block_body(fn.symbols, fn.entries, C_BLOCK, fn.n_inputs, fn.n_outputs)
-    template = _EXT_TEMPLATE.format(n_in=fn.n_inputs, n_out=fn.n_outputs, body=body, block_body=block_body,
-                                    block=C_BLOCK, modname="@MODNAME@")
-    digest = hashlib.sha256((template + " ".join(C_FLAGS) + sys.version).encode()).hexdigest()[:16]
-    modname = f"_symkin_{digest}"
-    source = template.replace("@MODNAME@", modname)
-    path = os.path.join(_cache_dir(), modname + sysconfig.get_config_var("EXT_SUFFIX"))
-    if not os.path.exists(path):
-        include = sysconfig.get_paths()["include"]
-        with tempfile.TemporaryDirectory() as tmp:
-            src = os.path.join(tmp, modname + ".c")
-            with open(src, "w") as fh:
-                fh.write(source)
-            tmp_out = os.path.join(tmp, os.path.basename(path))
-            cmd = [cc, *C_FLAGS, f"-I{include}", src, "-o", tmp_out, "-lm"]
-            p = subprocess.run(cmd, capture_output=True, text=True)
-            if p.returncode != 0:
-                raise CompileError(f"C compilation failed ({' '.join(cmd[:2])} ...): {p.stderr.strip()[:2000]}")
-            shutil.move(tmp_out, path)
-    # libgomp reads its settings when it is first loaded (with the first
-    # compiled module). Its default busy-wait after a parallel loop steals a
-    # core from the caller on small machines and in Jupyter; passive waiting
-    # costs nothing measurable here. A user's own setting is respected.
-    os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-    loader = importlib.machinery.ExtensionFileLoader(modname, path)
-    spec = importlib.util.spec_from_file_location(modname, path, loader=loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module, source
+    modname, source = extension_source(fn.n_inputs, fn.n_outputs, body, block_body)
+    return load_extension(modname, source), source
 
 
 @functools.lru_cache(maxsize=None)

@@ -1,10 +1,12 @@
 """Numeric functions: every backend against evalf and finite differences; batches; bad input."""
 
 import ctypes
+import json
 import os
 import shutil
 import subprocess
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -71,8 +73,105 @@ def test_batch_equals_single_calls(backend, puma, rng):
     assert batch.shape == (3, 37, 6, 6)
     for idx in np.ndindex(3, 37):
         assert np.array_equal(batch[idx], f(Q[idx])) or np.allclose(batch[idx], f(Q[idx]), atol=EXACT_TOL)
-    # the determinant works on the batch
-    assert np.linalg.det(batch).shape == (3, 37)
+    # the determinant works on the batch, with the values of single determinants
+    dets = np.linalg.det(batch)
+    assert dets.shape == (3, 37)
+    assert np.allclose(dets, [[np.linalg.det(f(Q[i, j])) for j in range(37)] for i in range(3)], atol=EXACT_TOL)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_one_configuration_from_a_non_contiguous_column(backend, puma, rng):
+    """``f(Q[:, 0])`` with ``Q`` of shape (6, N): a strided vector is one configuration too."""
+    ch, J, _ = puma
+    f = symkin.lambdify([ch.coordinates], J, backend=backend, params=ch.parameters)
+    Q = rng.uniform(-3, 3, (6, 7))
+    assert not Q[:, 0].flags.c_contiguous
+    for i in range(7):
+        assert np.array_equal(f(Q[:, i]), f(np.ascontiguousarray(Q[:, i])))
+    assert np.allclose(f(Q.T), np.stack([f(Q[:, i]) for i in range(7)]), atol=EXACT_TOL)
+    assert np.allclose(f(Q[:, 2]), f(Q.T[2].copy()), atol=EXACT_TOL)
+    out = np.empty((6, 6))
+    assert f(Q[:, 3], out=out) is out and np.array_equal(out, f(Q[:, 3].copy()))
+    assert np.array_equal(f(Q.T[::2]), f(np.ascontiguousarray(Q.T[::2])))  # a strided batch
+    exact = np.array(J.subs(ch.parameters).subs(dict(zip(ch.coordinates, Q[:, 0]))).evalf(30), dtype=float)
+    assert np.allclose(f(Q[:, 0]), exact, atol=EXACT_TOL)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_out_overlapping_the_input_is_refused(backend):
+    x, = coordinates("x")
+    f = symkin.lambdify([(x,)], [sp.sin(x), 2 * x], backend=backend)
+    buf = np.linspace(0, 1, 81)
+    X = buf[:80].reshape(40, 2)[:, :1]  # not contiguous: the C path copies it, numpy reads it in place
+    ref = f(X.copy())
+    for x_in in (buf[:40].reshape(40, 1), buf[:80:2].reshape(40, 1)):
+        before = buf.copy()
+        with pytest.raises(ShapeError, match="share memory with the input"):
+            f(x_in, out=buf[1:].reshape(40, 2))  # shifted by one element: the classic wrong-values case
+        assert np.array_equal(buf, before)  # refused before anything is written
+    with pytest.raises(ShapeError, match="share memory with the input"):
+        f(buf[:1], out=buf[:2])  # one configuration, in place
+    # disjoint parts of one buffer are fine
+    big = np.zeros(40 + 80)
+    big[:40] = buf[:40]
+    assert np.allclose(f(big[:40].reshape(40, 1), out=big[40:].reshape(40, 2)), f(buf[:40].reshape(40, 1)))
+    assert np.allclose(big[40:].reshape(40, 2), f(buf[:40].reshape(40, 1)), atol=EXACT_TOL)
+    assert ref.shape == (40, 2)
+    with pytest.raises(ShapeError, match="writable"):
+        ro = np.zeros((40, 2))
+        ro.flags.writeable = False
+        f(buf[:40].reshape(40, 1), out=ro)
+    with pytest.raises(ShapeError, match="C-contiguous"):
+        f(np.zeros((3, 1)), out=np.zeros((2, 3)).T)
+
+
+SINGULAR = [  # (expression of x, points where it is inf, nan or overflows)
+    (lambda x: 1 / x, [0.0, -0.0]),
+    (lambda x: sp.sqrt(x), [-1.0]),
+    (lambda x: sp.log(x), [0.0, -2.0]),
+    (lambda x: sp.exp(x), [1000.0]),
+    (lambda x: sp.sin(x) / x, [0.0]),
+    (lambda x: x ** sp.Rational(1, 3) * sp.cos(x), [-8.0]),
+    (lambda x: sp.cos(x), [np.inf, -np.inf, np.nan]),
+    (lambda x: sp.tan(x) + x ** -2, [0.0, np.inf]),
+]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("expr, points", SINGULAR)
+def test_one_configuration_has_batch_semantics(backend, expr, points):
+    """inf/nan, never ZeroDivisionError or a math domain error, and the same values as a batch."""
+    x, = coordinates("x")
+    e = expr(x)
+    f = symkin.lambdify([x], [e, x + 1], backend=backend)
+    g = symkin.lambdify([(x,)], [e, x + 1], backend=backend)
+    pts = np.array(points + [0.5])
+    # numpy: bit for bit; C: vectorised sin/cos of a batch may differ from the scalar call in the last bit
+    same = (np.testing.assert_array_equal if backend == "numpy"
+            else lambda a, b: np.testing.assert_allclose(a, b, rtol=0, atol=EXACT_TOL, equal_nan=True))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        batch = f(pts)
+        for i, p in enumerate(pts):
+            same(f(p), batch[i])  # a Python float
+            same(f(np.float64(p)), batch[i])
+            same(g(np.array([p])), batch[i])  # the float64-vector fast path
+            same(g([p]), batch[i])
+            out = np.empty(2)
+            assert g(np.array([p]), out=out) is out
+            same(out, batch[i])
+    if backend == "numpy":
+        assert not np.isfinite(batch[:-1, 0]).any() and np.isfinite(batch[-1]).all()
+        for p in pts:  # numpy's usual behaviour: a RuntimeWarning exactly where the batch gives one
+            assert _warns(lambda: f(float(p))) == _warns(lambda: f(np.array([p])))
+            assert _warns(lambda: g(np.array([p]))) == _warns(lambda: f(np.array([p])))
+
+
+def _warns(call) -> bool:
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        call()
+    return any(issubclass(w.category, RuntimeWarning) for w in caught)
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
@@ -96,8 +195,13 @@ def test_scalar_and_vector_expressions(backend):
     f = symkin.lambdify([x], sp.sin(x) ** 2, backend=backend)
     assert f(np.zeros(4)).shape == (4,)
     assert abs(float(f(0.3)) - np.sin(0.3) ** 2) < EXACT_TOL
+    X = np.array([0.0, 0.4, -1.3, 2.0])
+    assert np.allclose(f(X), np.sin(X) ** 2, atol=EXACT_TOL, rtol=0)
     g = symkin.lambdify([x], [sp.sin(x), sp.cos(x)], backend=backend)
-    assert g(np.zeros(3)).shape == (3, 2)
+    r = g(X)
+    assert r.shape == (4, 2)
+    assert np.allclose(r, np.stack([np.sin(X), np.cos(X)], axis=-1), atol=EXACT_TOL, rtol=0)
+    assert np.allclose(g(0.7), [np.sin(0.7), np.cos(0.7)], atol=EXACT_TOL, rtol=0)
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
@@ -141,9 +245,21 @@ def test_bad_input_errors():
         symkin.lambdify([x], x, backend="fortran")
 
 
-def test_jacobian_lambdify_convenience():
-    f = robots.ur5().jacobian().lambdify(backend="c")
-    assert f(np.zeros((10, 6))).shape == (10, 6, 6)
+@pytest.mark.parametrize("robot", ["ur5", "puma560"])
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_jacobian_lambdify_convenience(robot, backend, rng):
+    ch = getattr(robots, robot)()
+    f = ch.jacobian().lambdify(backend=backend)
+    Jn = ch.jacobian().matrix.subs(ch.parameters)
+    Q = rng.uniform(-np.pi, np.pi, (6, 10))  # one configuration per column
+    batch = f(Q.T)
+    assert batch.shape == (10, 6, 6)
+    for i in (0, 3, 9):
+        exact = np.array(Jn.subs(dict(zip(ch.coordinates, Q[:, i]))).evalf(30), dtype=float)
+        assert np.allclose(batch[i], exact, atol=EXACT_TOL, rtol=0)
+        assert np.allclose(f(Q[:, i]), exact, atol=EXACT_TOL, rtol=0)  # a strided column
+    assert np.allclose(f(np.zeros((10, 6))), np.array(Jn.subs({q: 0 for q in ch.coordinates}), dtype=float),
+                       atol=EXACT_TOL, rtol=0)
 
 
 def test_c_export_compiles_with_gcc_and_matches(tmp_path, puma, rng):
@@ -165,18 +281,43 @@ def test_c_export_compiles_with_gcc_and_matches(tmp_path, puma, rng):
     assert "#define PUMA_JACOBIAN_N_IN 6" in open(h_path).read()
 
 
+def _run_exported(tmp_path, module, call):
+    """Import ``module`` from tmp_path in a fresh interpreter where symkin, sympy and numpy cannot load."""
+    code = ("import sys, json\n"
+            "for m in ('symkin', 'sympy', 'numpy', 'mpmath'): sys.modules[m] = None\n"
+            f"sys.path.insert(0, {str(tmp_path)!r})\n"
+            f"import {module}\n"
+            f"print(json.dumps({module}.{call}))\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    return json.loads(p.stdout)
+
+
 def test_python_export_runs_without_symkin(tmp_path, puma, rng):
     ch, J, _ = puma
     path = write_python(str(tmp_path / "pj.py"), "puma_jacobian", [ch.coordinates], J, ch.parameters)
+    assert path == str(tmp_path / "pj.py")
     q = rng.uniform(-3, 3, 6)
-    code = (f"import sys, json; sys.modules['symkin'] = None; sys.path.insert(0, {str(tmp_path)!r});"
-            f"import pj; print(json.dumps(pj.puma_jacobian({q.tolist()!r})))")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
-    assert p.returncode == 0, p.stderr
-    import json
-    got = np.array(json.loads(p.stdout))
-    ref = symkin.lambdify([ch.coordinates], J, params=ch.parameters)(q)
-    assert np.allclose(got, ref, atol=EXACT_TOL)
+    got = _run_exported(tmp_path, "pj", f"puma_jacobian({q.tolist()!r})")
+    # a list of 6 rows of 6 floats, with the values of the closed form
+    assert isinstance(got, list) and len(got) == 6
+    assert all(isinstance(row, list) and len(row) == 6 and all(isinstance(v, float) for v in row) for row in got)
+    exact = np.array(J.subs(ch.parameters).subs(dict(zip(ch.coordinates, q))).evalf(30), dtype=float)
+    assert np.allclose(np.array(got), exact, atol=EXACT_TOL, rtol=0)
+
+
+def test_python_export_scalar_vector_and_mixed_arguments(tmp_path):
+    x, y = coordinates("x y")
+    l = sp.Symbol("l")
+    write_python(str(tmp_path / "ex_s.py"), "s", [x, y], l * sp.cos(x) * y + 1 / (1 + y ** 2), {"l": 3})
+    write_python(str(tmp_path / "ex_v.py"), "v", [(x, y)], sp.Matrix([sp.sin(x), x * y, 2]))
+    write_python(str(tmp_path / "ex_m.py"), "m", [x, (y,)], sp.Matrix([[x, y], [0, sp.pi]]))
+    s = _run_exported(tmp_path, "ex_s", "s(0.3, -1.5)")
+    assert isinstance(s, float) and abs(s - (3 * np.cos(0.3) * -1.5 + 1 / (1 + 1.5 ** 2))) < EXACT_TOL
+    v = _run_exported(tmp_path, "ex_v", "v([0.3, -1.5])")
+    assert v == pytest.approx([np.sin(0.3), 0.3 * -1.5, 2.0], abs=EXACT_TOL) and len(v) == 3
+    m = _run_exported(tmp_path, "ex_m", "m(0.25, [4.0])")
+    assert m == [[0.25, 4.0], [0.0, pytest.approx(np.pi, abs=EXACT_TOL)]]
 
 
 def test_export_name_checked():
