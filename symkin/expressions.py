@@ -1,20 +1,26 @@
 r"""The safe expression grammar of robot and mechanism files, and their TOML helpers.
 
 Robot files (:mod:`symkin.robotfile`) and mechanism files
-(:mod:`symkin.mechanismfile`) are data, never code. Their numbers and
-expressions are read by :func:`parse_expr`, a small recursive-descent parser
-that builds SymPy objects directly: no ``eval``, ``exec`` or ``sympify`` ever
-sees a file's text. Names must be declared, calls are allowed only for the
-functions passed in (:data:`FUNCTIONS` for mechanism equations, none for DH
-rows), and the size of what is read is bounded by :data:`MAX_FILE_BYTES`,
-:data:`MAX_EXPR_CHARS`, :data:`MAX_DEPTH` and :data:`MAX_POWER`. Every refusal
-is a :class:`RobotFileError` that names the problem.
+(:mod:`symkin.mechanismfile`) are data, never code: :func:`parse_expr`, a
+recursive-descent parser, builds SymPy objects directly from their text (no
+``eval``, ``exec`` or ``sympify``). Names must be declared and valid
+(:func:`check_name`); calls are allowed only for the functions passed in.
+Every refusal is a :class:`RobotFileError` naming the file, row and problem.
 
-:func:`expr_text` and :func:`expr_text_any` go the other way: they print an
-expression as text that :func:`parse_expr` reads back to the same expression,
-and refuse one that the grammar cannot express. :func:`read_text`,
-:func:`load_toml` and :func:`name_list` are the file-level steps both file
-formats share.
+Limits, checked before any symbolic work: :data:`MAX_FILE_BYTES`,
+:data:`MAX_ROWS`, and per expression :data:`MAX_EXPR_CHARS`,
+:data:`MAX_DEPTH`, :data:`MAX_POWER` per exponent and -- since
+``((x**8)**8)**8`` nests -- :data:`MAX_DEGREE` (degrees add in products,
+multiply in powers) and :data:`MAX_TERMS` (the expanded size: terms add in
+sums, multiply in products, ``s**n`` counts ``terms(s)**n``). Numbers are 0
+or between ``1e-30`` and ``1e31`` in magnitude (:data:`MAX_NUMBER_EXPONENT`,
+:data:`MAX_NUMBER_DIGITS`), never NaN or inf; no computed constant exceeds
+:data:`MAX_CONSTANT_DIGITS` digits.
+
+:func:`expr_text` and :func:`expr_text_any` print an expression as text that
+:func:`parse_expr` reads back to it, or refuse. :func:`read_text`,
+:func:`load_toml`, :func:`name_list` and :func:`toml_string` are the
+file-level steps both formats share.
 
 Examples
 --------
@@ -30,6 +36,7 @@ True
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import tomllib
@@ -39,18 +46,36 @@ import sympy as sp
 
 from .errors import SymkinError
 
-__all__ = ["RobotFileError", "parse_expr", "tokenize", "expr_text", "expr_text_any",
-           "read_text", "load_toml", "name_list", "FUNCTIONS", "NAME_PATTERN",
-           "MAX_FILE_BYTES", "MAX_EXPR_CHARS", "MAX_DEPTH", "MAX_POWER"]
+__all__ = ["RobotFileError", "parse_expr", "parse_number", "tokenize", "expr_text", "expr_text_any",
+           "check_name", "show_text", "toml_string", "read_text", "load_toml", "name_list",
+           "FUNCTIONS", "NAME_PATTERN", "RESERVED_NAMES", "MAX_NAME_CHARS", "MAX_FILE_BYTES",
+           "MAX_EXPR_CHARS", "MAX_DEPTH", "MAX_POWER", "MAX_DEGREE", "MAX_TERMS", "MAX_ROWS",
+           "MAX_NUMBER_EXPONENT", "MAX_NUMBER_DIGITS", "MAX_CONSTANT_DIGITS"]
 
 #: Largest robot file read (bytes).
 MAX_FILE_BYTES = 1_000_000
+#: Most DH rows of a robot file, or equations of a mechanism file (symbolic
+#: work grows steeply with the chain: 20 spatial joints already take minutes).
+MAX_ROWS = 200
 #: Longest expression in a file (characters).
 MAX_EXPR_CHARS = 500
-#: Deepest parenthesis nesting in an expression.
+#: Deepest nesting of parentheses, signs and calls in an expression.
 MAX_DEPTH = 32
 #: Largest integer power in an equation.
 MAX_POWER = 8
+#: Largest degree of an expression (names and calls count 1; nested powers multiply).
+MAX_DEGREE = 16
+#: Largest expanded size of an expression (terms add in sums, multiply in
+#: products, ``s**n`` counts ``terms(s)**n``): ``(3-term sum)**8`` is refused.
+MAX_TERMS = 256
+#: A nonzero number's leading digit is at decimal place -30 ... 30.
+MAX_NUMBER_EXPONENT = 30
+#: Most significant digits of a number.
+MAX_NUMBER_DIGITS = 30
+#: Most digits of a constant an expression computes (``((9**8)**8)**8`` is refused).
+MAX_CONSTANT_DIGITS = 100
+#: Longest name.
+MAX_NAME_CHARS = 64
 
 #: Functions a mechanism file's equations may call (robot files call none).
 FUNCTIONS = {"sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
@@ -58,11 +83,145 @@ FUNCTIONS = {"sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
 #: A name a file may declare: a letter, then letters, digits or underscores.
 NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 
+#: Names a file may not use: SymPy's constants and singletons (a reader, or
+#: ``sympify``, would take them for the constant) and function names.
+RESERVED_NAMES = frozenset({
+    "pi", "E", "I", "S", "N", "O", "Q", "oo", "zoo", "nan", "inf", "infinity", "EulerGamma", "Catalan",
+    "GoldenRatio", "TribonacciConstant", "true", "false", "True", "False", "None",
+    "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
+    "sqrt", "exp", "log", "ln", "Abs"})
+
+_RATE_SUFFIX = re.compile(r"_(?:dot|ddot|d\d+)\Z")
 _TOKEN = re.compile(r"\s*(?:(\d+\.\d*|\.\d+|\d+)([eE][+-]?\d+)?|([A-Za-z_][A-Za-z0-9_]*)|(\*\*|.))")
+_NUMBER = re.compile(r"(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?\Z")
 
 
 class RobotFileError(SymkinError, ValueError):
     """A robot file is malformed, hostile, or describes no serial chain."""
+
+
+def show_text(text, limit: int = 60) -> str:
+    """``repr`` of text from a file, cut to ``limit`` characters (messages stay one line).
+
+    Examples
+    --------
+    >>> from symkin.expressions import show_text
+    >>> show_text("q_1")
+    "'q_1'"
+    >>> show_text("x" * 100, 10)
+    "'xxxxx...'"
+    """
+    r = repr(text)
+    return r if len(r) <= limit else r[:limit - 4] + "...'"
+
+
+def check_name(name, where: str = "name") -> str:
+    """``name``, checked: it matches :data:`NAME_PATTERN`, has at most
+    :data:`MAX_NAME_CHARS` characters, is not in :data:`RESERVED_NAMES` and
+    does not end like a rate (``_dot``, ``_ddot``, ``_d3``).
+
+    Parameters
+    ----------
+    name : str
+    where : str, optional
+        Prefix of the error message (which file and key).
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    RobotFileError
+        For an invalid name, saying why.
+
+    Examples
+    --------
+    >>> from symkin.expressions import check_name
+    >>> check_name("theta_1")
+    'theta_1'
+    >>> check_name("E", "arm.toml")
+    Traceback (most recent call last):
+    ...
+    symkin.expressions.RobotFileError: arm.toml: 'E' is not a valid name (reserved: it is a SymPy constant or function)
+    """
+    if not isinstance(name, str) or not NAME_PATTERN.match(name):
+        why = "a name is a letter, then letters, digits or underscores"
+    elif len(name) > MAX_NAME_CHARS:
+        why = f"longer than {MAX_NAME_CHARS} characters"
+    elif name in RESERVED_NAMES:
+        why = "reserved: it is a SymPy constant or function"
+    elif _RATE_SUFFIX.search(name):
+        why = "reserved: names ending in _dot, _ddot or _d<n> are joint rates"
+    else:
+        return name
+    raise RobotFileError(f"{where}: {show_text(name)} is not a valid name ({why})")
+
+
+def parse_number(value, where: str = "number") -> sp.Rational:
+    """The exact rational of a file's number, refused at once if out of range.
+
+    Parameters
+    ----------
+    value : str, int or float
+        Decimal text (``"0.4318"``, ``"1e-3"``) or a TOML number (a float
+        becomes the rational of its shortest decimal form).
+    where : str, optional
+        Prefix of the error message (which file, row and key).
+
+    Returns
+    -------
+    sympy.Rational
+
+    Raises
+    ------
+    RobotFileError
+        For NaN, inf, a nonzero magnitude outside ``1e-30 ... 1e31``
+        (``1e99999999`` is refused without being computed), more than
+        :data:`MAX_NUMBER_DIGITS` significant digits, or not a number.
+
+    Examples
+    --------
+    >>> from symkin.expressions import parse_number
+    >>> parse_number("0.4318"), parse_number(0.5), parse_number(-3)
+    (2159/5000, 1/2, -3)
+    >>> parse_number("1e99999999", "arm.toml: row 2: a")
+    Traceback (most recent call last):
+    ...
+    symkin.expressions.RobotFileError: arm.toml: row 2: a: the number '1e99999999' is out of range (nonzero magnitudes from 1e-30 to below 1e31)
+    """
+    out_of_range = (f"{where}: the number {show_text(value)} is out of range "
+                    f"(nonzero magnitudes from 1e-{MAX_NUMBER_EXPONENT} to below 1e{MAX_NUMBER_EXPONENT + 1})")
+    if isinstance(value, bool):
+        raise RobotFileError(f"{where}: {value!r} is not a number or expression")
+    if isinstance(value, int):
+        if abs(value) >= 10 ** (MAX_NUMBER_EXPONENT + 1):
+            raise RobotFileError(out_of_range)
+        return sp.Integer(value)
+    if isinstance(value, float) and not math.isfinite(value):
+        raise RobotFileError(f"{where}: {value!r} is not a finite number")
+    if not isinstance(value, (str, float)):
+        raise RobotFileError(f"{where}: expected a number, got {type(value).__name__}")
+    text = repr(value) if isinstance(value, float) else value
+    neg = text.startswith("-")
+    m = _NUMBER.match(text[1:] if neg else text)
+    if m is None or not (m.group(1) or m.group(2)):
+        raise RobotFileError(f"{where}: {show_text(value)} is not a number")
+    ip, fp, ex = m.group(1), m.group(2) or "", m.group(3) or "0"
+    digits = (ip + fp).strip("0")
+    if not digits:
+        return sp.Integer(0)
+    if len(ex.lstrip("+-").lstrip("0")) > 6:  # never compute 10**99999999
+        raise RobotFileError(out_of_range)
+    e, ip0 = int(ex), ip.lstrip("0")
+    lead = len(ip0) - 1 if ip0 else -(len(fp) - len(fp.lstrip("0")) + 1)
+    if abs(lead + e) > MAX_NUMBER_EXPONENT:
+        raise RobotFileError(out_of_range)
+    if len(digits) > MAX_NUMBER_DIGITS:
+        raise RobotFileError(f"{where}: the number {show_text(value)} has more than "
+                             f"{MAX_NUMBER_DIGITS} significant digits")
+    x = sp.Integer(int(ip + fp)) * sp.Rational(10) ** (e - len(fp))
+    return -x if neg else x
 
 
 # ---------------------------------------------------------------------------
@@ -70,24 +229,21 @@ class RobotFileError(SymkinError, ValueError):
 # ---------------------------------------------------------------------------
 
 def tokenize(text: str) -> list[tuple[str, str]]:
-    """Split expression text into the tokens of the grammar.
+    """Split expression text into ``(kind, text)`` tokens of the grammar.
 
     Parameters
     ----------
     text : str
-        The expression, as written in the file.
 
     Returns
     -------
     list of (str, str)
-        ``(kind, text)`` pairs in order, ``kind`` being ``"num"`` (a decimal
-        number, with its exponent), ``"name"`` or ``"op"`` (one of
-        ``+ - * / ( ) **``). White space is dropped.
+        ``kind`` is ``"num"``, ``"name"`` or ``"op"`` (``+ - * / ( ) **``).
 
     Raises
     ------
     RobotFileError
-        For a character that is in no token (a quote, a dot after a name...).
+        For a character in no token (a quote, a dot after a name...).
 
     Examples
     --------
@@ -99,8 +255,7 @@ def tokenize(text: str) -> list[tuple[str, str]]:
     ...
     symkin.expressions.RobotFileError: unexpected character '.' in expression 'os.system'
     """
-    pos = 0
-    out = []
+    pos, out = 0, []
     while pos < len(text):
         m = _TOKEN.match(text, pos)
         if m is None or m.end() == pos:
@@ -110,13 +265,10 @@ def tokenize(text: str) -> list[tuple[str, str]]:
             out.append(("num", num + (exp or "")))
         elif name is not None:
             out.append(("name", name))
-        elif other is not None:
-            if other.isspace():
-                pass
-            elif other in ("+", "-", "*", "/", "(", ")", "**"):
-                out.append(("op", other))
-            else:
-                raise RobotFileError(f"unexpected character {other!r} in expression {text!r}")
+        elif other in ("+", "-", "*", "/", "(", ")", "**"):
+            out.append(("op", other))
+        elif other is not None and not other.isspace():
+            raise RobotFileError(f"unexpected character {other!r} in expression {show_text(text)}")
         pos = m.end()
     return out
 
@@ -126,18 +278,18 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
     """Parse a number or expression of a robot file into SymPy, safely.
 
     Grammar: ``expr := term (('+'|'-') term)*``, ``term := factor (('*'|'/')
-    factor)*``, ``factor := ('+'|'-') factor | number | 'pi' | name |
-    '(' expr ')'``. Decimal numbers become exact rationals. A name is looked
-    up in ``symbols``; unknown names are an error (so a file cannot conjure
-    a function such as ``__import__``). With ``functions`` (for the
-    equations of mechanism files: :data:`FUNCTIONS`), those calls and
-    integer powers ``x**n`` (n ≤ :data:`MAX_POWER`) are allowed too.
+    factor)*``, ``factor := ('+'|'-') factor | atom ['**' digits]``, ``atom
+    := number | 'pi' | name | name '(' expr ')' | '(' expr ')'``. Numbers are
+    exact (:func:`parse_number`); names are looked up in ``symbols`` (an
+    unknown one is an error, so no ``__import__``). With ``functions``
+    (mechanism equations: :data:`FUNCTIONS`) those calls and powers up to
+    :data:`MAX_POWER` are allowed. Degree, expanded size and constants are
+    bounded as the expression is read (see the module docstring).
 
     Parameters
     ----------
     text : str, int or float
-        The expression text, or a TOML number (a float becomes the exact
-        rational of its shortest decimal form).
+        The expression text, or a TOML number.
     symbols : mapping of str to sympy.Symbol, optional
         The names the expression may use (``pi`` is always known).
     where : str, optional
@@ -148,13 +300,12 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
     Returns
     -------
     sympy.Expr
-        The expression, built directly from the tokens.
 
     Raises
     ------
     RobotFileError
         For an unknown name, a call or power not allowed, bad syntax,
-        division by zero, or text beyond the size limits.
+        division by zero, a number out of range, or text beyond the limits.
 
     Examples
     --------
@@ -165,20 +316,18 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
     q/2 - pi/2
     >>> parse_expr("cos(q)**2", {"q": q}, functions=FUNCTIONS)
     cos(q)**2
+    >>> parse_expr("((q + 1)**8)**8", {"q": q}, "m.toml: equation 1", FUNCTIONS)
+    Traceback (most recent call last):
+    ...
+    symkin.expressions.RobotFileError: m.toml: equation 1: degree 64 is more than MAX_DEGREE = 16 (degrees add in products, multiply in nested powers) in '((q + 1)**8)**8'
     >>> parse_expr("__import__('os')")
     Traceback (most recent call last):
     ...
     symkin.expressions.RobotFileError: expression: unexpected character "'" in expression "__import__('os')"
     """
     symbols = dict(symbols or {})
-    if isinstance(text, bool):
-        raise RobotFileError(f"{where}: {text!r} is not a number or expression")
-    if isinstance(text, int):
-        return sp.Integer(text)
-    if isinstance(text, float):
-        if text != text or text in (float("inf"), float("-inf")):
-            raise RobotFileError(f"{where}: {text!r} is not a finite number")
-        return sp.Rational(repr(text))
+    if isinstance(text, (bool, int, float)):
+        return parse_number(text, where)
     if not isinstance(text, str):
         raise RobotFileError(f"{where}: expected a number or a string expression, got {type(text).__name__}")
     if len(text) > MAX_EXPR_CHARS:
@@ -189,6 +338,7 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
         raise RobotFileError(f"{where}: {exc}") from None
     if not toks:
         raise RobotFileError(f"{where}: empty expression")
+    shown = show_text(text)
     pos = 0
 
     def peek():
@@ -196,74 +346,92 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
 
     def take():
         nonlocal pos
-        t = peek()
         pos += 1
-        return t
+        return toks[pos - 1] if pos <= len(toks) else (None, None)
 
-    def expr(depth):
+    def deep(depth):
         if depth > MAX_DEPTH:
             raise RobotFileError(f"{where}: expression nested deeper than {MAX_DEPTH}")
-        value = term(depth)
+
+    def size(value, deg, terms):
+        # each result is (expression, degree, expanded-term estimate); both checked as they grow
+        if deg > MAX_DEGREE:
+            raise RobotFileError(f"{where}: degree {deg} is more than MAX_DEGREE = {MAX_DEGREE} "
+                                 f"(degrees add in products, multiply in nested powers) in {shown}")
+        if deg and terms > MAX_TERMS:
+            raise RobotFileError(f"{where}: expands to about {terms} terms, more than MAX_TERMS = {MAX_TERMS}, "
+                                 f"in {shown}")
+        if any(len(str(abs(r.p))) > MAX_CONSTANT_DIGITS or len(str(r.q)) > MAX_CONSTANT_DIGITS
+               for r in value.atoms(sp.Rational)):
+            raise RobotFileError(f"{where}: computes a constant of more than MAX_CONSTANT_DIGITS = "
+                                 f"{MAX_CONSTANT_DIGITS} digits in {shown}")
+        return value, deg, terms if deg else 1
+
+    def expr(depth):
+        deep(depth)
+        value, deg, n = term(depth)
         while peek() in (("op", "+"), ("op", "-")):
             op = take()[1]
-            rhs = term(depth)
-            value = value + rhs if op == "+" else value - rhs
-        return value
+            rhs, d2, n2 = term(depth)
+            value, deg, n = size(value + rhs if op == "+" else value - rhs, max(deg, d2), n + n2)
+        return value, deg, n
 
     def term(depth):
-        value = factor(depth)
+        value, deg, n = factor(depth)
         while peek() in (("op", "*"), ("op", "/")):
             op = take()[1]
-            rhs = factor(depth)
+            rhs, d2, n2 = factor(depth)
             if op == "/" and rhs == 0:
-                raise RobotFileError(f"{where}: division by zero in {text!r}")
-            value = value * rhs if op == "*" else value / rhs
-        return value
+                raise RobotFileError(f"{where}: division by zero in {shown}")
+            value, deg, n = size(value * rhs if op == "*" else value / rhs, deg + d2, n * n2)
+        return value, deg, n
 
     def factor(depth):
+        deep(depth)
         if peek() in (("op", "+"), ("op", "-")):
-            val = take()[1]
-            f = factor(depth + 1)
-            return f if val == "+" else -f
-        base = atom(depth)
+            sign = take()[1]
+            f, deg, n = factor(depth + 1)
+            return (f if sign == "+" else -f), deg, n
+        base, deg, n = atom(depth)
         if peek() == ("op", "**"):
             if not functions:
-                raise RobotFileError(f"{where}: powers are not allowed here ({text!r})")
+                raise RobotFileError(f"{where}: powers are not allowed here ({shown})")
             take()
             kind, val = take()
-            if kind != "num" or not val.isdigit() or int(val) > MAX_POWER:
-                raise RobotFileError(f"{where}: a power must be a whole number up to {MAX_POWER}, in {text!r}")
-            return base ** int(val)
-        return base
+            if kind != "num" or not val.isdigit() or len(val) > 2 or int(val) > MAX_POWER:
+                raise RobotFileError(f"{where}: a power must be a whole number up to {MAX_POWER}, in {shown}")
+            p = int(val)
+            return size(base ** p, deg * p, n ** p)
+        return base, deg, n
 
     def atom(depth):
         kind, val = take()
         if kind == "num":
-            return sp.Rational(val)
+            return parse_number(val, where), 0, 1
         if kind == "name":
             if peek() == ("op", "("):
                 if not functions or val not in functions:
                     raise RobotFileError(f"{where}: function calls are not allowed ({val}(...))")
                 take()
-                inner = expr(depth + 1)
+                inner, deg, _ = expr(depth + 1)
                 if take() != ("op", ")"):
-                    raise RobotFileError(f"{where}: missing ')' in {text!r}")
-                return functions[val](inner)
+                    raise RobotFileError(f"{where}: missing ')' in {shown}")
+                return functions[val](inner), min(deg, 1), 1
             if val == "pi":
-                return sp.pi
+                return sp.pi, 1, 1
             if val not in symbols:
-                raise RobotFileError(f"{where}: unknown name {val!r} (declare joint variables under 'variables')")
-            return symbols[val]
-        if kind == "op" and val == "(":
+                raise RobotFileError(f"{where}: unknown name {show_text(val)} (declare joint variables under 'variables')")
+            return symbols[val], 1, 1
+        if (kind, val) == ("op", "("):
             inner = expr(depth + 1)
             if take() != ("op", ")"):
-                raise RobotFileError(f"{where}: missing ')' in {text!r}")
+                raise RobotFileError(f"{where}: missing ')' in {shown}")
             return inner
-        raise RobotFileError(f"{where}: unexpected {val!r} in {text!r}" if val else f"{where}: incomplete {text!r}")
+        raise RobotFileError(f"{where}: unexpected {val!r} in {shown}" if val else f"{where}: incomplete {shown}")
 
-    result = expr(0)
+    result = expr(0)[0]
     if pos != len(toks):
-        raise RobotFileError(f"{where}: unexpected {toks[pos][1]!r} in {text!r}")
+        raise RobotFileError(f"{where}: unexpected {toks[pos][1]!r} in {shown}")
     return result
 
 
@@ -274,19 +442,16 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
 def expr_text(e) -> str:
     """Text of a robot-file expression (``+ - * /`` and ``pi``) that parses back to ``e``.
 
-    A rational with a finite decimal expansion is written as that decimal
-    (``0.4318``, not ``2159/5000``); anything else as SymPy prints it, after
-    checking that :func:`parse_expr` reads it back to ``e``.
+    A finite decimal is written as one (``0.4318``, not ``2159/5000``);
+    anything else as SymPy prints it, once :func:`parse_expr` reads it back.
 
     Parameters
     ----------
     e : sympy.Expr
-        The expression to write.
 
     Returns
     -------
     str
-        Text for a robot file.
 
     Raises
     ------
@@ -307,23 +472,18 @@ def expr_text(e) -> str:
     symkin.expressions.RobotFileError: cannot write cos(q) in the robot-file grammar (only + - * / and pi)
     """
     if isinstance(e, sp.Rational) and not isinstance(e, sp.Integer):
-        q = e.q
-        while q % 2 == 0:
-            q //= 2
-        while q % 5 == 0:
-            q //= 5
-        if q == 1:  # a finite decimal: write it as one (0.4318, not 2159/5000)
-            from decimal import Decimal, getcontext
-            getcontext().prec = 60
-            return format(Decimal(e.p) / Decimal(e.q), "f")
+        k = next((k for k in range(1, 2 * MAX_NUMBER_EXPONENT) if (10 ** k) % e.q == 0), None)
+        if k is not None:  # a finite decimal: write it exactly as one (0.4318, not 2159/5000)
+            s = str(abs(e.p) * 10 ** k // e.q).rjust(k + 1, "0")
+            if len(s.strip("0")) <= MAX_NUMBER_DIGITS:
+                return ("-" if e.p < 0 else "") + s[:-k] + "." + s[-k:]
     text = sp.sstr(e)
-    # check that what we write is what we read
-    syms = {s.name: s for s in e.free_symbols}
-    try:
-        if parse_expr(text, syms) != e:
-            raise RobotFileError(f"cannot write {e} in the robot-file grammar")
+    try:  # what we write is what we read
+        ok = parse_expr(text, {s.name: s for s in e.free_symbols}) == e
     except RobotFileError:
-        raise RobotFileError(f"cannot write {e} in the robot-file grammar (only + - * / and pi)") from None
+        ok = False
+    if not ok:
+        raise RobotFileError(f"cannot write {e} in the robot-file grammar (only + - * / and pi)")
     return text
 
 
@@ -333,12 +493,11 @@ def expr_text_any(e) -> str:
     Parameters
     ----------
     e : sympy.Expr
-        The equation (or twist-map entry) to write.
+        An equation or twist-map entry.
 
     Returns
     -------
     str
-        Text for a mechanism file.
 
     Raises
     ------
@@ -358,9 +517,8 @@ def expr_text_any(e) -> str:
     symkin.expressions.RobotFileError: cannot write exp(q) in the mechanism-file grammar
     """
     text = sp.sstr(e)
-    syms = {s.name: s for s in e.free_symbols}
     try:
-        ok = parse_expr(text, syms, functions=FUNCTIONS) == e
+        ok = parse_expr(text, {s.name: s for s in e.free_symbols}, functions=FUNCTIONS) == e
     except RobotFileError:
         ok = False
     if not ok:
@@ -371,6 +529,25 @@ def expr_text_any(e) -> str:
 # ---------------------------------------------------------------------------
 # TOML
 # ---------------------------------------------------------------------------
+
+def toml_string(s: str) -> str:
+    r"""A TOML basic string (with its quotes) that reads back as ``s``.
+
+    Quotes, backslashes and control characters are escaped, so text from a
+    chain (its name, a link's name) cannot add keys to the file written.
+
+    Examples
+    --------
+    >>> from symkin.expressions import toml_string
+    >>> print(toml_string('arm "x"\nshell = 1'))
+    "arm \"x\"\nshell = 1"
+    """
+    if not isinstance(s, str):
+        raise TypeError(f"expected a string, got {type(s).__name__}")
+    esc = {'"': '\\"', "\\": "\\\\", "\n": "\\n"}
+    return '"' + "".join(esc.get(c) or (f"\\u{ord(c):04X}" if ord(c) < 0x20 or ord(c) == 0x7F else c)
+                         for c in s) + '"'
+
 
 def read_text(source) -> str:
     """Text of a path, bytes or a string, refusing anything too large.
@@ -384,12 +561,11 @@ def read_text(source) -> str:
     Returns
     -------
     str
-        The text.
 
     Raises
     ------
     RobotFileError
-        For more than :data:`MAX_FILE_BYTES` bytes, a file that is not UTF-8,
+        For more than :data:`MAX_FILE_BYTES` bytes, text that is not UTF-8,
         or a source of another type.
 
     Examples
@@ -405,7 +581,10 @@ def read_text(source) -> str:
     if isinstance(source, (bytes, bytearray)):
         if len(source) > MAX_FILE_BYTES:
             raise RobotFileError(f"robot file larger than {MAX_FILE_BYTES} bytes")
-        return bytes(source).decode("utf-8", errors="strict")
+        try:
+            return bytes(source).decode("utf-8")
+        except UnicodeDecodeError:
+            raise RobotFileError("robot file is not UTF-8 text") from None
     if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source and os.path.exists(source)):
         path = os.fspath(source)
         size = os.path.getsize(path)
@@ -438,13 +617,12 @@ def load_toml(source, where: str, allowed) -> dict:
     Returns
     -------
     dict
-        The parsed TOML document.
 
     Raises
     ------
     RobotFileError
-        For text that is not TOML, an unknown top-level key, or anything
-        :func:`read_text` refuses.
+        For text that is not TOML (or nested too deeply), an unknown
+        top-level key, or anything :func:`read_text` refuses.
 
     Examples
     --------
@@ -456,10 +634,15 @@ def load_toml(source, where: str, allowed) -> dict:
     ...
     symkin.expressions.RobotFileError: arm.toml: unknown key 'exec'; allowed keys are name, rows
     """
+    text = read_text(source)
     try:
-        data = tomllib.loads(read_text(source))
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise RobotFileError(f"{where}: not valid TOML: {exc}") from None
+    except RecursionError:
+        raise RobotFileError(f"{where}: not valid TOML: arrays or tables nested too deeply") from None
+    except ValueError as exc:  # an integer of more than 4300 digits
+        raise RobotFileError(f"{where}: not valid TOML: {str(exc).split(';')[0]}") from None
     unknown = sorted(set(data) - set(allowed))
     if unknown:
         raise RobotFileError(f"{where}: unknown key {unknown[0]!r}; allowed keys are {', '.join(sorted(allowed))}")
@@ -467,9 +650,7 @@ def load_toml(source, where: str, allowed) -> dict:
 
 
 def name_list(data, key, where) -> list[str]:
-    """The list of names under ``key`` of a file's table (``[]`` if absent), checked.
-
-    Every entry must match :data:`NAME_PATTERN` and must not be ``pi``.
+    """The names under ``key`` of a file's table (``[]`` if absent), in order, checked.
 
     Parameters
     ----------
@@ -483,29 +664,34 @@ def name_list(data, key, where) -> list[str]:
     Returns
     -------
     list of str
-        The names, in file order.
 
     Raises
     ------
     RobotFileError
-        If the value is not a list of strings, or one is not a valid name.
+        If the value is not a list of strings, a name fails
+        :func:`check_name`, or a name is repeated.
 
     Examples
     --------
     >>> from symkin.expressions import name_list
     >>> name_list({"variables": ["theta_1", "d_2"]}, "variables", "arm.toml")
     ['theta_1', 'd_2']
-    >>> name_list({}, "positive", "arm.toml")
-    []
     >>> name_list({"variables": ["pi"]}, "variables", "arm.toml")
     Traceback (most recent call last):
     ...
-    symkin.expressions.RobotFileError: arm.toml: 'pi' is not a valid name
+    symkin.expressions.RobotFileError: arm.toml: variables: 'pi' is not a valid name (reserved: it is a SymPy constant or function)
+    >>> name_list({"variables": ["q", "q"]}, "variables", "arm.toml")
+    Traceback (most recent call last):
+    ...
+    symkin.expressions.RobotFileError: arm.toml: variables: 'q' is declared twice
     """
     v = data.get(key, [])
     if not isinstance(v, list) or not all(isinstance(x, str) for x in v):
         raise RobotFileError(f"{where}: '{key}' must be a list of names")
+    seen = set()
     for x in v:
-        if not NAME_PATTERN.match(x) or x == "pi":
-            raise RobotFileError(f"{where}: {x!r} is not a valid name")
+        check_name(x, f"{where}: {key}")
+        if x in seen:
+            raise RobotFileError(f"{where}: {key}: {show_text(x)} is declared twice")
+        seen.add(x)
     return v

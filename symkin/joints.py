@@ -2,7 +2,9 @@
 
 A step ``{}^{i-1}_iT = pre · joint.motion() · post``: :class:`Revolute`
 (rotation about a unit axis by an angle containing the joint variable),
-:class:`Prismatic` (translation along a unit axis), :class:`Fixed`. Each kind
+:class:`Prismatic` (translation along a unit axis), :class:`Fixed`,
+:class:`Mimic` (an R or P motion driven by another joint's coordinate, as a
+URDF ``<mimic>``: it has no coordinate, so no Jacobian column). Each kind
 has three hooks: ``motion()``, ``rates()`` (the relative ``(ω, v)`` in the
 moving frame, eqs. 13 and 16) and ``variable``.
 
@@ -30,7 +32,7 @@ from .errors import DHError
 from .rotation import as_vector3, rot
 from .simplification import matmul
 
-__all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Link", "transform", "rotation_part", "translation_part"]
+__all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Mimic", "Link", "transform", "rotation_part", "translation_part"]
 
 _Z = sp.ImmutableMatrix([0, 0, 1])
 
@@ -169,6 +171,53 @@ class Fixed(Joint):
 
 
 @dataclass(frozen=True)
+class Mimic(Joint):
+    """A joint that follows another: ``q_m = multiplier · q + offset`` (a URDF ``<mimic>``).
+
+    ``driven`` is the motion written in the mimicked joint's coordinate ``q``
+    (a :class:`Revolute` or :class:`Prismatic` whose angle or displacement
+    is ``multiplier · q + offset``). The joint has no variable of its own, so
+    a chain has no Jacobian column for it; its rates are ``multiplier · q̇``
+    about its axis, and propagation adds them to ``q``'s column.
+
+    Examples
+    --------
+    >>> from symkin import coordinates
+    >>> from symkin.joints import Mimic, Revolute
+    >>> q, = coordinates("q")
+    >>> m = Mimic(Revolute(2 * q + 1))
+    >>> m.variable is None, m.source, m.rates()[0].T
+    (True, q, Matrix([[0, 0, 2*q_dot]]))
+    """
+
+    driven: Joint
+
+    def __post_init__(self):
+        if type(self.driven) not in (Revolute, Prismatic):
+            raise DHError(f"a mimic joint follows a revolute or prismatic motion, not {type(self.driven).__name__}")
+
+    @property
+    def source(self) -> Coordinate:
+        """The coordinate of the mimicked joint."""
+        return self.driven.variable
+
+    @property
+    def axis(self) -> sp.ImmutableMatrix:
+        return self.driven.axis
+
+    @property
+    def moves(self) -> str:
+        """``"R"`` or ``"P"``: the kind of motion it follows."""
+        return "R" if isinstance(self.driven, Revolute) else "P"
+
+    def motion(self):
+        return self.driven.motion()
+
+    def rates(self):
+        return self.driven.rates()
+
+
+@dataclass(frozen=True)
 class Link:
     """One step ``{}^{i-1}_iT = pre · joint.motion() · post`` of a chain."""
 
@@ -180,8 +229,8 @@ class Link:
 
     @property
     def kind(self) -> str:
-        """``"R"``, ``"P"`` or ``"fixed"``."""
-        return {Revolute: "R", Prismatic: "P", Fixed: "fixed"}.get(type(self.joint), type(self.joint).__name__)
+        """``"R"``, ``"P"``, ``"fixed"`` or ``"mimic"``."""
+        return {Revolute: "R", Prismatic: "P", Fixed: "fixed", Mimic: "mimic"}.get(type(self.joint), type(self.joint).__name__)
 
     def transform(self) -> sp.ImmutableMatrix:
         return matmul(matmul(self.pre, self.joint.motion()), self.post)

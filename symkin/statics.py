@@ -149,7 +149,7 @@ def _inward(chain, f, n, j):
     if j != N:
         R = sp.Matrix(chain.rotation(N, j)).T  # {}^N_jR
         f, n = R * f, R * n
-    taus = []
+    taus = {q: sp.S.Zero for q in chain.coordinates}
     for link in reversed(chain.links):
         RB, pB = link.post[:3, :3], link.post[:3, 3]
         # wrench at the moving joint frame (before the constant B)
@@ -157,9 +157,14 @@ def _inward(chain, f, n, j):
         n1 = RB * n + pB.cross(f1)
         kind = link.kind
         if kind == "R":
-            taus.append((link.joint.axis.T * n1)[0])
+            taus[link.joint.variable] += (link.joint.axis.T * n1)[0]
         elif kind == "P":
-            taus.append((link.joint.axis.T * f1)[0])
+            taus[link.joint.variable] += (link.joint.axis.T * f1)[0]
+        elif kind == "mimic":  # q_m = k q + c: its effort counts k times on q (virtual work)
+            m = link.joint
+            motion = m.driven.angle if m.moves == "R" else m.driven.displacement
+            k = sp.diff(motion, m.source)
+            taus[m.source] += k * (m.axis.T * (n1 if m.moves == "R" else f1))[0]
         RA, pA = link.pre[:3, :3], link.pre[:3, 3]
         M = link.joint.motion()
         R = RA * M[:3, :3]
@@ -167,7 +172,7 @@ def _inward(chain, f, n, j):
         f = R * f1
         n = R * n1 + O.cross(f)
         f, n = _simplify(sp.ImmutableMatrix(f), group=None), _simplify(sp.ImmutableMatrix(n), group=None)
-    return sp.Matrix(taus[::-1])
+    return sp.Matrix([taus[q] for q in chain.coordinates])
 
 
 # ---------------------------------------------------------------------------

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<robot name="hostile">
+  <link name="base"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="a"/>
+  </joint>
+  <joint name="j1" type="revolute">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+
+</robot>

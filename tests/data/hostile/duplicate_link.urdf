@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<robot name="hostile">
+  <link name="base"/>
+  <link name="link1"/>
+  <link name="link1"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="link1"/>
+  </joint>
+
+</robot>

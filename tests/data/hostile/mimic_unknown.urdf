@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<robot name="hostile">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="a"/>
+    <mimic joint="gripper_joint"/>
+  </joint>
+
+</robot>

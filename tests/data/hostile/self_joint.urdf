@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<robot name="hostile">
+  <link name="base"/>
+  <link name="link1"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="link1"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <parent link="link1"/>
+    <child link="link1"/>
+  </joint>
+
+</robot>

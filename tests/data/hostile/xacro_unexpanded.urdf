@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">
+  <xacro:include filename="$(find arm)/urdf/arm.xacro"/>
+  <xacro:arm prefix="left_"/>
+</robot>
