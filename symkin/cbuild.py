@@ -59,7 +59,13 @@ class CompileError(SymkinError, RuntimeError):
 
 #: Flags for the C backend. -ffast-math lets GCC call glibc's vectorised
 #: sin/cos (libmvec); kernels have no comparisons, so NaN still propagates.
-C_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-fPIC", "-shared", "-march=native")
+#: Compilation and linking are separate steps: linking a shared object with
+#: -ffast-math pulls in GCC's crtfastmath.o, which sets flush-to-zero and
+#: denormals-are-zero for the *whole process* when the module is loaded
+#: (``float("5e-324")`` then gives 0.0 in Python and numpy).
+C_COMPILE_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-fPIC", "-march=native")
+C_LINK_FLAGS = ("-shared", "-fopenmp")
+C_FLAGS = C_COMPILE_FLAGS + C_LINK_FLAGS
 #: Configurations per vectorised block in the C backend.
 C_BLOCK = 16
 
@@ -259,7 +265,7 @@ def extension_source(n_in: int, n_out: int, body: str, block_body: str) -> tuple
     """
     template = _EXT_TEMPLATE.format(n_in=n_in, n_out=n_out, body=body, block_body=block_body,
                                     block=C_BLOCK, modname="@MODNAME@")
-    digest = hashlib.sha256((template + " ".join(C_FLAGS) + sys.version).encode()).hexdigest()[:16]
+    digest = hashlib.sha256((template + " ".join(C_FLAGS) + " two-step" + sys.version).encode()).hexdigest()[:16]
     modname = f"_symkin_{digest}"
     return modname, template.replace("@MODNAME@", modname)
 
@@ -345,11 +351,16 @@ def _compile(d, modname, source) -> str:
         with open(os.path.join(tmp, src), "w", encoding="utf-8") as fh:
             fh.write(source)
         include = sysconfig.get_paths()["include"]
-        cmd = [cc, *C_FLAGS, f"-I{include}", src, "-o", out, "-lm"]
-        try:  # relative names in the build directory: the same source gives the same bytes
-            p = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp)
-        except OSError as exc:
-            raise CompileError(f"cannot run the C compiler {cc!r}: {exc.strerror or exc}; {_NO_C}") from None
+        obj = modname + ".o"
+        steps = ([cc, *C_COMPILE_FLAGS, f"-I{include}", "-c", src, "-o", obj],
+                 [cc, *C_LINK_FLAGS, obj, "-o", out, "-lm"])
+        for cmd in steps:
+            try:  # relative names in the build directory: the same source gives the same bytes
+                p = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp)
+            except OSError as exc:
+                raise CompileError(f"cannot run the C compiler {cc!r}: {exc.strerror or exc}; {_NO_C}") from None
+            if p.returncode != 0:
+                break
         if p.returncode != 0:
             hint = (f" (Python headers missing in {include}: install the python3-dev package)"
                     if "Python.h" in p.stderr else "")

@@ -326,3 +326,16 @@ def test_export_name_checked():
         c_code("bad name", [x], x)
     with pytest.raises(ValueError, match="identifier"):
         python_code("class", [x], x)
+
+
+@pytest.mark.skipif(not symkin.numeric.c_available(), reason="no C compiler")
+def test_loading_a_c_function_keeps_subnormal_numbers():
+    """-ffast-math at link time would set flush-to-zero for the whole process (crtfastmath.o)."""
+    import sympy as sp
+
+    x, = symkin.coordinates("x")
+    f = symkin.lambdify([x], sp.Matrix([sp.sin(x) * 5]), backend="c")
+    assert np.allclose(f(np.array([0.5])), 5 * np.sin(0.5))
+    tiny = np.nextafter(0.0, 1.0)
+    assert float("5e-324") == tiny > 0.0
+    assert np.float64(tiny) * 1.0 > 0.0 and np.float64(1e-310) / 10.0 > 0.0
