@@ -225,11 +225,12 @@ def _robot(target: str, tip: str | None):
 
     try:
         mech = serial(target)
-    except KeyError as exc:
-        unknown = exc.args[0]
+    except KeyError:
         try:
             mech = closed(target)()
-        except KeyError:
+        except KeyError as exc:  # the closed catalogue's message names both catalogues
+            unknown = (exc.args[0].replace("unknown mechanism", "unknown robot", 1)
+                       .replace("the catalogue has", "closed mechanisms:", 1))
             mech = None
     if mech is not None:
         if tip is not None:

@@ -297,7 +297,8 @@ def get(name: str, numeric: bool = False) -> SerialChain:
     ------
     KeyError
         For an unknown name: the message suggests the closest names of
-        this catalogue and of the closed mechanisms (:mod:`symkin.parallel`).
+        this catalogue and points to :func:`symkin.parallel.get` for closed
+        mechanisms (the command line searches both).
 
     Examples
     --------
@@ -309,7 +310,7 @@ def get(name: str, numeric: bool = False) -> SerialChain:
     >>> robots.get("puma")
     Traceback (most recent call last):
     ...
-    KeyError: "unknown robot 'puma'; did you mean puma560? the catalogue has ...; closed mechanisms: 3-rpr, five-bar, four-bar, stewart"
+    KeyError: "unknown robot 'puma'; did you mean puma560? the catalogue has ...; closed-loop mechanisms are in symkin.parallel.get"
     """
     import difflib
 
@@ -319,12 +320,9 @@ def get(name: str, numeric: bool = False) -> SerialChain:
     key = ALIASES.get(key, key)
     if key in CATALOGUE:
         return CATALOGUE[key](numeric)
-    from .parallel_catalogue import CATALOGUE as CLOSED
-
-    if key in CLOSED:
-        raise KeyError(f"{name!r} is a closed-loop mechanism, not a serial robot: use symkin.parallel.get({key!r})")
-    names = {**{k: k for k in [*CATALOGUE, *CLOSED]}, **ALIASES}
+    # The closed-loop catalogue builds on this one, so it is named, not imported (no import circle).
+    names = {**{k: k for k in CATALOGUE}, **ALIASES}
     near = dict.fromkeys(names[k] for k in difflib.get_close_matches(key, list(names), n=3, cutoff=0.5))
     hint = f"did you mean {' or '.join(near)}? " if near else ""
     raise KeyError(f"unknown robot {name!r}; {hint}the catalogue has {', '.join(sorted(CATALOGUE))}; "
-                   f"closed mechanisms: {', '.join(sorted(CLOSED))}")
+                   "closed-loop mechanisms are in symkin.parallel.get")

@@ -146,11 +146,11 @@ def test_obvious_aliases(alias, name):
 
 def test_python_api_keeps_keyerror_with_a_better_message():
     from symkin import parallel
-    with pytest.raises(KeyError, match="did you mean puma560.*the catalogue has .*; closed mechanisms: .*five-bar"):
+    with pytest.raises(KeyError, match="did you mean puma560.*the catalogue has .*; closed-loop mechanisms are in symkin.parallel.get"):
         robots.get("puma56")
     with pytest.raises(KeyError, match="did you mean five-bar.*the catalogue has .*; serial robots: .*planar-2r"):
         parallel.get("fivebars")
-    with pytest.raises(KeyError, match="closed-loop mechanism"):
+    with pytest.raises(KeyError, match="closed-loop mechanisms are in symkin.parallel.get"):
         robots.get("five-bar")
     assert parallel.get("4-bar") is parallel.four_bar and parallel.get("5-bar") is parallel.five_bar
     assert robots.get("Planar_2R").name == "planar-2r"
