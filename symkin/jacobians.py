@@ -42,7 +42,6 @@ Examples
 
 from __future__ import annotations
 
-import itertools
 from functools import partial
 
 import sympy as sp

@@ -115,8 +115,6 @@ class MatrixResult(_Plain):
     def __hash__(self):
         return hash(self._plain)  # Basic's hash would mix in the class name
 
-    __eq__ = _Plain.__eq__
-
     def __reduce_ex__(self, protocol):
         return _rebuild, (type(self), self.matrix, {k: getattr(self, k) for k in self._meta})
 
