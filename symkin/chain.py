@@ -403,21 +403,43 @@ class SerialChain:
         return SerialChain(tuple(new_links), self.name, {}, self.simplify)
 
     # -- velocities (symkin.propagation) -------------------------------------
-    def link_velocities(self, simplify=_simplify, progress=None):
+    def link_velocities(self, simplify=_simplify, progress=None, form: str = "closed"):
         """Velocities of every frame by outward propagation (eqs. 13–16).
 
         ``simplify`` defaults to the chain's own simplifier; the default
         result is cached on the chain. See
         :func:`symkin.propagation.link_velocities` for the parameters.
 
+        Parameters
+        ----------
+        form : {"closed", "program", "auto"}
+            ``"closed"`` (the default): simplified closed forms, one
+            :class:`symkin.propagation.FrameVelocity` per frame;
+            ``"program"``: every link's ``[V; ω]`` as the columns of a
+            :class:`symkin.program.Program` of named intermediates (linear
+            in the number of axes; :func:`symkin.program.velocities_program`);
+            ``"auto"``: the program from :data:`symkin.program.PROGRAM_DOF`
+            joints on, or for inexact (decimal) angles
+            (:func:`symkin.program.prefers_program`).
+
         Examples
         --------
         >>> from symkin.robots import planar_2r
         >>> planar_2r().link_velocities()[2].v.T
         Matrix([[l_1*sin(theta_2)*theta_1_dot, l_1*cos(theta_2)*theta_1_dot, 0]])
+        >>> planar_2r().link_velocities(form="program").shape   # [V; ω] of frames 1, 2, 3
+        (6, 3)
         """
+        from .program import prefers_program, velocities_program
         from .propagation import link_velocities
 
+        if form not in ("auto", "closed", "program"):
+            raise ValueError(f"form must be 'auto', 'closed' or 'program', not {form!r}")
+        if form == "program" or (form == "auto" and prefers_program(self)):
+            cache = self.__dict__.setdefault("_jacobians", {})
+            if "velocities" not in cache:
+                cache["velocities"] = velocities_program(self, progress)
+            return cache["velocities"]
         if simplify is _simplify:
             simplify = self.simplify
         if simplify is not _simplify:
@@ -439,7 +461,8 @@ class SerialChain:
             ``"closed"``: simplified closed-form entries (a :class:`symkin.Jacobian`);
             ``"program"``: a :class:`symkin.program.Program` of named
             intermediates, built link by link, linear in the number of axes;
-            ``"auto"``: closed below :data:`symkin.program.PROGRAM_DOF` joints,
+            ``"auto"``: the program for inexact (decimal) angles, else
+            closed below :data:`symkin.program.PROGRAM_DOF` joints,
             program from there on. The result's ``form`` says which.
         progress : callable, optional
             ``progress(i, n)`` while a program is built.
@@ -454,12 +477,12 @@ class SerialChain:
         'program'
         """
         from .jacobians import jacobian
-        from .program import PROGRAM_DOF, jacobian_program
+        from .program import jacobian_program, prefers_program
 
         if form not in ("auto", "closed", "program"):
             raise ValueError(f"form must be 'auto', 'closed' or 'program', not {form!r}")
-        if form == "program" or (form == "auto" and self.dof >= PROGRAM_DOF and point is None and link is None
-                                 and task is None and all(l.kind in ("R", "P", "fixed") for l in self.links)):
+        if form == "program" or (form == "auto" and point is None and link is None and task is None
+                                 and prefers_program(self)):
             if point is not None or link is not None or task is not None:
                 raise ValueError("the program form is the Jacobian of the last frame's origin, all six rows: "
                                  "point, link and task need form='closed'")

@@ -164,7 +164,8 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
         For fk, jacobian, velocities (the last frame's twist) and statics:
         closed forms, or the program form (named intermediates link by
         link, :mod:`symkin.program`); ``"auto"`` takes the program form from
-        :data:`symkin.program.PROGRAM_DOF` joints on.
+        :data:`symkin.program.PROGRAM_DOF` joints on and for decimal angles
+        (:func:`symkin.program.prefers_program`).
 
     References
     ----------
@@ -177,13 +178,13 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     >>> sum(lhs.startswith("{}^{2}_{1}") for lhs, _ in doc.equations)
     1
     """
-    from .program import PROGRAM_DOF
+    from .program import prefers_program
 
     if what not in WHAT:
         raise ValueError(f"--what must be one of {', '.join(WHAT)} here, not {what!r}")
     if form not in ("auto", "closed", "program"):
         raise ValueError(f"form must be 'auto', 'closed' or 'program', not {form!r}")
-    program = form == "program" or (form == "auto" and chain.dof >= PROGRAM_DOF)
+    program = form == "program" or (form == "auto" and prefers_program(chain))
     if program and what == "singularities":
         if form == "program":
             raise ValueError("singularities need the closed-form Jacobian (its determinant); use form='closed'")

@@ -12,6 +12,9 @@ It is built directly by the propagation, one link at a time -- never by
 expanding and then running CSE -- so its size and the time to build it grow
 linearly with the number of axes. Constants fold as they go: with
 ``α ∈ {0, ±π/2}`` most products are zero or a sign and cost nothing.
+Rotations about parallel axes are merged before they are named (the planar
+2R's ``c_{12} = cos(q_1 + q_2)``, not ``c_1 c_2 - s_1 s_2``) and offsets
+along a group are summed before they are rotated, as by hand.
 
 A :class:`Program` is not a SymPy matrix (its entries mean nothing without
 the assignments), so ``sympy.Matrix(p)`` and ``np.array(p)`` raise a
@@ -24,9 +27,11 @@ Examples
 >>> from symkin.program import jacobian_program
 >>> p = jacobian_program(robots.planar_2r())
 >>> p.shape, p.form, [str(s) for s, _ in p.assignments]
-((6, 2), 'program', ['c_1', 's_1', 'c_2', 's_2', 'r_2_11', 'r_2_21', 'p_2_x', 'p_2_y', 'p_3_x', 'p_3_y', 'rho_2_x', 'rho_2_y'])
->>> p.outputs[:, 0].T                 # column 1: z_1 x p_3 over z_1
-Matrix([[-p_3_y, p_3_x, 0, 0, 0, 1]])
+((6, 2), 'program', ['c_1', 's_1', 'h_1', 'c_12', 's_12', 'rho_2_x', 'rho_2_y', 'rho_1_x', 'rho_1_y'])
+>>> p.assignments[5:]                 # from each axis to the tip, summed from the tip backwards
+((rho_2_x, c_12*l_2), (rho_2_y, l_2*s_12), (rho_1_x, c_1*l_1 + rho_2_x), (rho_1_y, l_1*s_1 + rho_2_y))
+>>> p.outputs[:, 0].T                 # column 1: z_1 x rho_1 over z_1
+Matrix([[-rho_1_y, rho_1_x, 0, 0, 0, 1]])
 >>> from symkin.simplification import trig_equal
 >>> trig_equal(p.expand(), robots.planar_2r().jacobian().matrix)
 True
@@ -45,11 +50,62 @@ from collections.abc import Callable, Mapping
 import sympy as sp
 
 from .coords import Coordinate
+from .rotation import rot
 
-__all__ = ["Program", "jacobian_program", "fk_program", "twist_program", "statics_program", "PROGRAM_DOF"]
+__all__ = ["Program", "prefers_program", "jacobian_program", "fk_program", "twist_program", "statics_program", "velocities_program",
+           "PROGRAM_DOF"]
 
 #: ``form="auto"`` takes the program form from this many joints on (closed forms below).
 PROGRAM_DOF = 9
+
+
+def prefers_program(chain) -> bool:
+    """What ``form="auto"`` picks: the program form for :data:`PROGRAM_DOF` joints or more, or for inexact angles.
+
+    A chain whose constant rotations before its last joint carry decimals
+    that are not exactly 0 or ±1 (an unsnapped URDF's ``rpy="1.5708 0
+    0.3"``, a DH ``α`` written as ``0.2618``) takes the program form at any
+    length: its numbers fold as
+    the propagation goes, where a closed form keeps every ``cos(0.2618)``
+    residue and its simplification stalls (a 6-axis URDF: 16 s and 13,000
+    operations closed, 0.3 s and 283 as a program). Mimic joints keep the
+    closed form (the program takes R, P and fixed joints).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.program import prefers_program
+    >>> prefers_program(robots.puma560()), prefers_program(robots.puma560(numeric=True))
+    (False, False)
+    >>> from symkin.random_chains import random_dh_chain
+    >>> prefers_program(random_dh_chain(PROGRAM_DOF))
+    True
+    """
+    if any(l.kind not in ("R", "P", "fixed") for l in chain.links):
+        return False
+    if chain.dof >= PROGRAM_DOF:
+        return True
+    moving = [i for i, l in enumerate(chain.links) if l.kind in ("R", "P")]
+    for link in chain.links[:moving[-1] + 1] if moving else ():  # a tool frame's tilt at the end is harmless
+        parts = list(link.pre[:3, :3]) + list(link.post[:3, :3])
+        angle = getattr(link.joint, "angle", None)
+        if angle is not None:
+            parts += [sp.cos(angle), sp.sin(angle)]
+        if any(_constant_trig(e) or any(f not in (0, 1, -1) for f in sp.sympify(e).atoms(sp.Float))
+               for e in parts):
+            return True
+    return False
+
+
+def _constant_trig(e) -> set:
+    """``cos(3927/2500)``, ``sin(0.2618)``: trigonometric functions of a number that SymPy left unevaluated."""
+    return {f for f in sp.sympify(e).atoms(sp.sin, sp.cos, sp.tan) if f.args[0].is_number}
+
+
+def _fold(e):
+    """``cos(3927/2500)`` → a 30-digit float, so the products it enters fold as the propagation goes."""
+    trig = _constant_trig(e)
+    return e.xreplace({f: f.evalf(30) for f in trig}) if trig else e
 
 
 class Program:
@@ -164,11 +220,17 @@ class Program:
         """A fast numeric function of the coordinates (see :func:`symkin.lambdify`): the program, as code.
 
         The assignments become the statements of the generated code as they
-        are (no CSE over an expanded form).
+        are (no CSE over an expanded form). One argument per kind of input:
+        ``f(q)``, or ``f(q, q_dot)`` for velocities.
         """
         from .numeric import lambdify
 
-        return lambdify([list(self.inputs)] if args is None else args, self, backend=backend, params=params)
+        if args is None:
+            orders = {}
+            for s in self.inputs:
+                orders.setdefault(getattr(s, "order", 0), []).append(s)
+            args = [orders[k] for k in sorted(orders)]
+        return lambdify(args, self, backend=backend, params=params)
 
     def cse(self):
         """``(replacements, reduced)`` in the format of ``sympy.cse``: the program as it is."""
@@ -304,12 +366,17 @@ class _Builder:
     def __init__(self, taken):
         self.assignments = []
         self.taken = {str(s) for s in taken}
+        self.known = {}  # expression -> its name: a quantity met twice (two joints on one axis) is named once
 
     def name(self, expr, hint: str):
         expr = sp.sympify(expr)
         if expr.is_Atom or (expr.is_Mul and len(expr.args) == 2 and expr.args[0] in (-1, 1)
                             and expr.args[1].is_Atom):
             return expr
+        if expr in self.known:
+            return self.known[expr]
+        if -expr in self.known:
+            return -self.known[-expr]
         base, k = hint, 1
         while hint in self.taken:
             k += 1
@@ -317,6 +384,7 @@ class _Builder:
         self.taken.add(hint)
         s = sp.Symbol(hint, real=True)
         self.assignments.append((s, expr))
+        self.known[expr] = s
         return s
 
 
@@ -339,44 +407,195 @@ def _index(c):
     return name.split("_", 1)[1] if "_" in name else name
 
 
-def _propagate(chain, progress: Callable | None = None, max_ops: int | None = None):
-    """Per link: the base-frame rotation entries and origin, named; plus what the Jacobian needs."""
+def _refuse_mimic(chain):
     mimic = [i for i, l in enumerate(chain.links, start=1) if l.kind not in ("R", "P", "fixed")]
     if mimic:
         raise ValueError(f"{chain.name}: the program form takes R, P and fixed joints; link {mimic[0]} is a "
                          f"{chain.links[mimic[0] - 1].kind} joint (use form='closed')")
-    b = _Builder(set().union(*[l.transform().free_symbols for l in chain.links]) if chain.links else set())
-    trig = {}
-    R = sp.eye(3)
-    p = sp.zeros(3, 1)
-    frames = [(sp.ImmutableMatrix(R), sp.ImmutableMatrix(p))]
-    axes = []  # (kind, coordinate, axis in {0}, point on the axis in {0})
-    n = len(chain.links)
-    for i, link in enumerate(chain.links, start=1):
+
+
+def _parallel(u, a) -> int:
+    """+1 if ``u == a``, -1 if ``u == -a``, 0 otherwise (exactly; symbolic entries must cancel)."""
+    for sign in (1, -1):
+        if all(sp.expand(u[k] - sign * a[k]) == 0 for k in range(3)):
+            return sign
+    return 0
+
+
+class _Walk:
+    r"""Base-frame kinematics link by link, with rotations about one axis merged before they are named.
+
+    The chain is cut into *groups*. Within a group the rotation of the
+    current frame is ``B · R(a, φ) · C``: ``B`` the group's named rotation
+    (entries are symbols), ``R(a, φ)`` a pending rotation about the constant
+    axis ``a`` by an angle sum ``φ`` and ``C`` a pending constant rotation;
+    a point is ``P_g + B u`` with ``u`` an offset in ``B``'s axes. A joint
+    whose axis is ``±a`` (parallel axes: planar groups, ``α = 0`` or ``±π``
+    between them) adds ``±q`` to ``φ`` -- so ``c_{23} = cos(q_2 + q_3)`` is
+    named once, as a hand derivation writes it, instead of a 3 × 3 product
+    -- and offsets along a group collect (``d_6 + d_7 + q_7``) before they
+    are rotated. Any other rotary joint closes the group: ``B R(a, φ) C``
+    is named (the entries ``r_{i,jk}``) and starts the next one.
+
+    Points are named only where asked for. The Jacobian needs none: its
+    vectors from each joint axis to the tip are differences within a group
+    plus whole groups' displacements ``δ_g = B_g u_g``, summed from the tip
+    backwards, so earlier links never appear in later columns.
+    """
+
+    def __init__(self, chain, progress=None, max_ops=None):
+        _refuse_mimic(chain)
+        self.chain = chain
+        self.b = _Builder(set().union(*[l.transform().free_symbols for l in chain.links]) if chain.links else set())
+        self.trig = {}
+        self.trig_symbols = set()
+        self.groups = []  # closed groups: (B, u at the end)
+        self.B = sp.eye(3)
+        self.pending = (sp.eye(3), None, sp.S.Zero, sp.eye(3))  # (C1, e, φ, C2): C1 R(e, φ) C2
+        self.u = sp.zeros(3, 1)
+        self.states = [self._state()]
+        self.axes = []  # (kind, coordinate, axis in {0}, (group, u) of a point on the axis or None)
+        self._frames, self._deltas, self._starts = {}, {}, {0: sp.zeros(3, 1)}
+        n = len(chain.links)
+        for i, link in enumerate(chain.links, start=1):
+            if progress is not None:
+                progress(i - 1, n)
+            self._link(i, link)
+            self.states.append(self._state())
+            if max_ops is not None:
+                ops = sum(sp.count_ops(e) for _, e in self.b.assignments)
+                if ops > max_ops:
+                    raise ValueError(f"{chain.name}: the program passes max_ops={max_ops} operations at link {i}")
         if progress is not None:
-            progress(i - 1, n)
-        A = link.transform()
-        A = A.applyfunc(lambda e: _trig_names(b, e, trig))
-        Rp, pp = link.pre[:3, :3], link.pre[:3, 3]
-        kind = link.kind
-        if kind in ("R", "P"):
-            axis_local = Rp * sp.Matrix(link.joint.axis)
-            z = (R * axis_local).applyfunc(sp.expand)
-            o = (p + R * pp).applyfunc(sp.expand)
-            z = sp.Matrix([b.name(z[k], f"z_{i}_{'xyz'[k]}") for k in range(3)])
-            axes.append((kind, link.joint.variable, z, o))
-        Rn = R * A[:3, :3]
-        pn = p + R * A[:3, 3]
-        R = sp.Matrix(3, 3, [b.name(sp.expand(Rn[r, c]), f"r_{i}_{r + 1}{c + 1}") for r in range(3) for c in range(3)])
-        p = sp.Matrix([b.name(sp.expand(pn[k]), f"p_{i}_{'xyz'[k]}") for k in range(3)])
-        frames.append((sp.ImmutableMatrix(R), sp.ImmutableMatrix(p)))
-        if max_ops is not None:
-            ops = sum(sp.count_ops(e) for _, e in b.assignments)
-            if ops > max_ops:
-                raise ValueError(f"{chain.name}: the program passes max_ops={max_ops} operations at link {i}")
-    if progress is not None:
-        progress(n, n)
-    return b, frames, axes
+            progress(n, n)
+
+    # -- the pending rotation -------------------------------------------
+    def _state(self):
+        return (len(self.groups), self.B, self.pending, self.u)
+
+    def _M(self, pending=None):
+        """``C_1 R(e, φ) C_2`` with the sine and cosine of ``φ`` named."""
+        C1, e, phi, C2 = self.pending if pending is None else pending
+        if e is None:
+            return C1
+        R = rot(e, phi).applyfunc(lambda x: _trig_names(self.b, x, self.trig))
+        self.trig_symbols.update(self.trig.values())
+        return (C1 * R * C2).applyfunc(sp.expand)
+
+    def _collect(self, e):
+        """``a_6 c_6 + a_8 c_6 + d_7 + d_9`` as ``c_6 (a_6 + a_8) + d_7 + d_9``: lengths summed before they are rotated."""
+        e = sp.expand(e)
+        syms = sorted(e.free_symbols & self.trig_symbols, key=sp.default_sort_key)
+        return sp.collect(e, syms) if syms else e
+
+    def _rotate(self, B, u):
+        """``B u`` (``u`` collected first), not expanded."""
+        return B * u.applyfunc(self._collect)
+
+    def _flush(self, hint):
+        """Close the group: name ``B R(a, φ) C`` as the next group's ``B``."""
+        if self.pending[1] is None and self.pending[0] == sp.eye(3):
+            return
+        R = (self.B * self._M()).applyfunc(sp.expand)
+        self.groups.append((self.B, self.u))
+        self.B = sp.Matrix(3, 3, [self.b.name(R[r, c], f"r_{hint}_{r + 1}{c + 1}") for r in range(3) for c in range(3)])
+        self.pending, self.u = (sp.eye(3), None, sp.S.Zero, sp.eye(3)), sp.zeros(3, 1)
+
+    def _constant(self, T):
+        T = T.applyfunc(_fold)
+        t = T[:3, 3]
+        if any(e != 0 for e in t):
+            self.u = (self.u + self._M() * t).applyfunc(sp.expand)
+        C1, e, phi, C2 = self.pending
+        if e is None:
+            self.pending = ((C1 * T[:3, :3]).applyfunc(sp.expand), e, phi, C2)
+        else:
+            self.pending = (C1, e, phi, (C2 * T[:3, :3]).applyfunc(sp.expand))
+
+    def _link(self, i, link):
+        joint = link.joint
+        if link.kind == "R":
+            axis = sp.Matrix(joint.axis)
+            C1, e, phi, C2 = self.pending
+            after = (C2 * link.pre[:3, :3].applyfunc(_fold) * axis).applyfunc(sp.expand)
+            sign = 0 if e is None else _parallel(after, e)  # the joint turns about the pending axis: merge
+            if e is not None and not sign:
+                self._flush(i - 1)  # names {0}_{i-1}[R]
+            self._constant(link.pre)
+            C1, e, phi, C2 = self.pending
+            if sign:
+                self.pending = (C1, e, phi + sign * joint.angle, C2)
+            else:
+                self.pending = (C1, axis, joint.angle, sp.eye(3))
+            z = (self.B * C1 * self.pending[3] * axis).applyfunc(sp.expand)
+            z = sp.Matrix([self.b.name(z[k], f"z_{i}_{'xyz'[k]}") for k in range(3)])
+            self.axes.append(("R", joint.variable, z, (len(self.groups), self.u)))
+            self._constant(link.post)
+            return
+        self._constant(link.pre)
+        if link.kind == "P":
+            Me = self._M() * sp.Matrix(joint.axis)
+            z = (self.B * Me).applyfunc(sp.expand)
+            z = sp.Matrix([self.b.name(z[k], f"z_{i}_{'xyz'[k]}") for k in range(3)])
+            self.u = (self.u + Me * joint.displacement).applyfunc(sp.expand)
+            self.axes.append(("P", joint.variable, z, None))
+        self._constant(link.post)
+
+    # -- points and frames on demand ---------------------------------------
+    def _group(self, g):
+        return self.groups[g] if g < len(self.groups) else (self.B, self.u)
+
+    def delta(self, g):
+        r"""``δ_g = B_g u_g``: the displacement across closed group ``g`` in {0}, named."""
+        if g not in self._deltas:
+            d = self._rotate(*self.groups[g])
+            self._deltas[g] = sp.Matrix([self.b.name(d[k], f"delta_{g + 1}_{'xyz'[k]}") for k in range(3)])
+        return self._deltas[g]
+
+    def offset(self, start, end):
+        """The vector from point ``start = (g, u)`` to point ``end`` (later in the chain), in {0}, unnamed."""
+        (g1, u1), (g2, u2) = start, end
+        if g1 == g2:
+            return self._rotate(self._group(g1)[0], u2 - u1)
+        B1, U1 = self.groups[g1]
+        d = self._rotate(B1, U1 - u1) + self._rotate(self._group(g2)[0], u2)
+        for g in range(g1 + 1, g2):
+            d += self.delta(g)
+        return d
+
+    def tip(self, j=None):
+        """``(g, u)`` of frame ``j``'s origin (default: the last frame)."""
+        g, B, pending, u = self.states[len(self.chain.links) if j is None else j]
+        return g, u
+
+    def point(self, j):
+        r"""``{}^{0}\mathbf{O}_j``, named."""
+        g, u = self.tip(j)
+        if g not in self._starts:
+            start = self.point_of_group(g)
+        else:
+            start = self._starts[g]
+        p = start + self._rotate(self._group(g)[0], u)
+        return sp.Matrix([self.b.name(p[k], f"p_{j}_{'xyz'[k]}") for k in range(3)])
+
+    def point_of_group(self, g):
+        """Where group ``g`` starts, in {0}: the sum of the groups before it, named."""
+        if g not in self._starts:
+            p = self.point_of_group(g - 1) + self.delta(g - 1)
+            self._starts[g] = sp.Matrix([self.b.name(p[k], f"p_g{g}_{'xyz'[k]}") for k in range(3)])
+        return self._starts[g]
+
+    def rotation(self, j):
+        r"""``{}^{0}_{j}[R]``, named."""
+        if j not in self._frames:
+            g, B, pending, u = self.states[j]
+            if pending[1] is None and pending[0] == sp.eye(3):
+                self._frames[j] = B
+            else:
+                R = (B * self._M(pending)).applyfunc(sp.expand)
+                self._frames[j] = sp.Matrix(3, 3, [self.b.name(R[r, c], f"r_{j}_{r + 1}{c + 1}")
+                                                   for r in range(3) for c in range(3)])
+        return self._frames[j]
 
 
 def fk_program(chain, frame: int = 0, progress: Callable | None = None) -> Program:
@@ -391,17 +610,19 @@ def fk_program(chain, frame: int = 0, progress: Callable | None = None) -> Progr
     >>> trig_equal(fk_program(arm).expand(), arm.transform(arm.n_frames))
     True
     """
-    b, frames, _ = _propagate(chain, progress)
-    R, p = frames[-1]
+    w = _Walk(chain, progress)
+    N = len(chain.links)
+    R, p = w.rotation(N), w.point(N)
     if frame:
-        Rj, pj = frames[chain._check_index(frame)]
+        j = chain._check_index(frame)
+        Rj, pj = w.rotation(j), w.point(j)
         R, p = Rj.T * R, Rj.T * (p - pj)
         R = R.applyfunc(sp.expand)
         p = p.applyfunc(sp.expand)
     T = sp.eye(4)
     T[:3, :3] = R
     T[:3, 3] = p
-    return Program(b.assignments, T, chain.coordinates, "fk", frame, chain.name)
+    return Program(w.b.assignments, T, chain.coordinates, "fk", frame, chain.name)
 
 
 def jacobian_program(chain, frame: int = 0, progress: Callable | None = None,
@@ -426,20 +647,24 @@ def jacobian_program(chain, frame: int = 0, progress: Callable | None = None,
     ----------
     Ghosal, lecture 19, eqs. 13-18 (the columns are the rates' contributions).
     """
-    b, frames, axes = _propagate(chain, progress, max_ops)
-    RN, pN = frames[-1]
-    cols = []
-    for kind, q, z, o in axes:
+    w = _Walk(chain, progress, max_ops)
+    b = w.b
+    cols = {}
+    after, rho = w.tip(), sp.zeros(3, 1)  # from the tip backwards: rho_i = (o_j - o_i) + rho_j
+    for c in range(len(w.axes) - 1, -1, -1):
+        kind, q, z, o = w.axes[c]
         if kind == "R":
-            i = len(cols) + 1
-            r = [b.name(pN[k] - o[k], f"rho_{i}_{'xyz'[k]}") for k in range(3)]
-            v = [z[1] * r[2] - z[2] * r[1], z[2] * r[0] - z[0] * r[2], z[0] * r[1] - z[1] * r[0]]
-            cols.append(v + list(z))
+            r = w.offset(o, after) + rho
+            rho = sp.Matrix([b.name(r[k], f"rho_{c + 1}_{'xyz'[k]}") for k in range(3)])
+            after = o
+            v = [z[1] * rho[2] - z[2] * rho[1], z[2] * rho[0] - z[0] * rho[2], z[0] * rho[1] - z[1] * rho[0]]
+            cols[c] = v + list(z)
         else:
-            cols.append(list(z) + [0, 0, 0])
+            cols[c] = list(z) + [0, 0, 0]
+    cols = [cols[c] for c in range(len(w.axes))]
     J = sp.Matrix(6, len(cols), lambda r, c: cols[c][r]) if cols else sp.zeros(6, 0)
     if frame:
-        Rj = frames[chain._check_index(frame)][0].T
+        Rj = w.rotation(chain._check_index(frame)).T
         J = sp.Matrix.vstack((Rj * J[:3, :]).applyfunc(sp.expand), (Rj * J[3:, :]).applyfunc(sp.expand))
     return Program(b.assignments, J, chain.coordinates, "jacobian", frame, chain.name)
 
@@ -484,3 +709,77 @@ def statics_program(chain, force, moment, frame: int = 0, progress: Callable | N
         raise ValueError(f"force and moment must be 3-vectors, got shapes {sp.Matrix(force).shape} and "
                          f"{sp.Matrix(moment).shape}")
     return Program(J.assignments, J.outputs.T * F, chain.coordinates, "statics", frame, chain.name)
+
+
+def velocities_program(chain, progress: Callable | None = None, max_ops: int | None = None) -> Program:
+    r"""Every link's velocities in its own frame (eqs. 13-16) as a program: column i is ``[{}^{i}V_i; {}^{i}ω_i]``.
+
+    The lecture's outward propagation, one link at a time, with each
+    link's ``ω`` and ``V`` components named (``w_3_x``, ``v_3_x``) and the
+    next link's written in terms of them -- the same recursion as
+    :meth:`SerialChain.link_velocities`, without expanding or simplifying,
+    so it stays linear in the number of axes.
+
+    Parameters
+    ----------
+    chain : SerialChain
+        R, P and fixed joints.
+    progress : callable, optional
+        ``progress(i, n)`` as the links are passed.
+    max_ops : int, optional
+        Stop with a ``ValueError`` past this many operations.
+
+    Returns
+    -------
+    Program
+        ``6 × N`` outputs (frames 1 … N), inputs the coordinates and rates.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.program import velocities_program
+    >>> arm = robots.planar_3r()
+    >>> p = velocities_program(arm)
+    >>> p.shape, p.kind                  # frames 1-3 and the tool frame {4}
+    ((6, 4), 'velocities')
+    >>> from symkin.simplification import trig_equal
+    >>> vel = arm.link_velocities()
+    >>> all(trig_equal(p.expand()[:, i - 1], vel[i].twist) for i in range(1, 5))
+    True
+
+    References
+    ----------
+    Ghosal, lecture 19, eqs. 13-16.
+    """
+    _refuse_mimic(chain)
+    b = _Builder(set().union(*[l.transform().free_symbols for l in chain.links], chain.rates)
+                 if chain.links else set())
+    trig = {}
+    w, v = sp.zeros(3, 1), sp.zeros(3, 1)
+    cols = []
+    n = len(chain.links)
+
+    def step(R, t, w, v):  # a rigid step: V' = R^T (V + ω × t), ω' = R^T ω
+        R, t = R.applyfunc(lambda e: _trig_names(b, _fold(e), trig)), t.applyfunc(_fold)
+        if any(e != 0 for e in t):
+            v = v + w.cross(t)
+        return (R.T * w).applyfunc(sp.expand), (R.T * v).applyfunc(sp.expand)
+
+    for i, link in enumerate(chain.links, start=1):
+        if progress is not None:
+            progress(i - 1, n)
+        w, v = step(link.pre[:3, :3], link.pre[:3, 3], w, v)
+        M = link.joint.motion()
+        w, v = step(M[:3, :3], M[:3, 3], w, v)
+        dw, dv = link.joint.rates()
+        w, v = w + dw, v + dv
+        w, v = step(link.post[:3, :3], link.post[:3, 3], w, v)
+        w = sp.Matrix([b.name(w[k], f"w_{i}_{'xyz'[k]}") for k in range(3)])
+        v = sp.Matrix([b.name(v[k], f"v_{i}_{'xyz'[k]}") for k in range(3)])
+        cols.append(list(v) + list(w))
+        if max_ops is not None and sum(sp.count_ops(e) for _, e in b.assignments) > max_ops:
+            raise ValueError(f"{chain.name}: the program passes max_ops={max_ops} operations at link {i}")
+    if progress is not None:
+        progress(n, n)
+    V = sp.Matrix(6, n, lambda r, c: cols[c][r]) if cols else sp.zeros(6, 0)
+    return Program(b.assignments, V, tuple(chain.coordinates) + tuple(chain.rates), "velocities", None, chain.name)

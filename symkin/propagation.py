@@ -211,8 +211,9 @@ def link_velocities(chain, simplify: Callable | None = _simplify, progress: Call
     max_ops : int or None
         Stop with a ``ValueError`` when one link's closed-form ω and V pass
         this many operations (default :data:`MAX_OPS`): long chains have
-        closed forms too large to be useful; their program form
-        (``chain.jacobian(form="program")``) stays linear. ``None``: no limit.
+        closed forms too large to be useful; their program forms
+        (``chain.link_velocities(form="program")``,
+        ``chain.jacobian(form="program")``) stay linear. ``None``: no limit.
 
     Returns
     -------
@@ -263,7 +264,8 @@ def link_velocities(chain, simplify: Callable | None = _simplify, progress: Call
             if ops > max_ops:
                 raise ValueError(f"{chain.name}: the closed-form velocities of link {i} of {chain.n_frames} pass "
                                  f"max_ops={max_ops} operations ({ops}); use the program form "
-                                 "(chain.jacobian(form='program'), symkin derive --form program) or raise max_ops")
+                                 "(chain.link_velocities(form='program'), chain.jacobian(form='program'), "
+                                 "symkin derive --form program) or raise max_ops")
         entries.append(FrameVelocity(i, w, v, i, chain))
         if progress is not None:
             progress(i, chain.n_frames)

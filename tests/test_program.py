@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 from symkin import robots
-from symkin.program import PROGRAM_DOF, Program, fk_program, jacobian_program
+from symkin.program import PROGRAM_DOF, Program, fk_program, jacobian_program, velocities_program
 from symkin.random_chains import random_dh_chain
 
 
@@ -41,6 +41,32 @@ def test_program_in_another_frame_is_the_rotated_base_one(frame):
     vals = _rational_point(sorted(J.free_symbols | P.free_symbols, key=str), 7)
     assert max(abs(x) for x in (P.subs(vals) - J.xreplace(vals)).evalf(40)) < 1e-25
     assert P.frame == frame
+
+
+@pytest.mark.parametrize("name", ["puma560", "stanford", "scara", "planar_3r", "ur5"])
+def test_link_velocities_program_equals_the_closed_forms(name):
+    """Eqs. 13-16: every link's [V; ω] in its own frame, program against the simplified closed forms."""
+    arm = robots.get(name)
+    P, vel = arm.link_velocities(form="program"), arm.link_velocities()
+    assert P.shape == (6, arm.n_frames) and P.kind == "velocities"
+    closed = sp.Matrix.hstack(*[vel[i].twist for i in range(1, arm.n_frames + 1)])
+    vals = _rational_point(sorted(P.free_symbols | closed.free_symbols, key=str), 5)
+    assert max(abs(x) for x in (P.subs(vals) - closed.xreplace(vals)).evalf(40)) < 1e-25
+
+
+def test_last_link_velocity_is_the_jacobian_times_the_rates_at_20_axes():
+    """V_N = J q̇ (eq. 18's general form), both as programs, in frame {N}: 20 axes, numbers."""
+    ch = random_dh_chain(20, seed=4, numeric=True)
+    N = ch.n_frames
+    vel = ch.link_velocities(form="auto")
+    assert isinstance(vel, Program) and vel.shape == (6, N)
+    f, jac = vel.lambdify(), ch.jacobian(frame=N, form="program").lambdify()
+    rng = np.random.default_rng(8)
+    for _ in range(5):
+        q, qd = rng.uniform(-np.pi, np.pi, ch.dof), rng.normal(size=ch.dof)
+        np.testing.assert_allclose(f(q, qd)[:, -1], jac(q) @ qd, atol=1e-11)
+    with pytest.raises(ValueError, match="form must be"):
+        ch.link_velocities(form="fast")
 
 
 def test_jacobian_columns_are_finite_differences_of_the_programs_fk():
@@ -77,6 +103,19 @@ def test_auto_form_and_its_errors():
     big = random_dh_chain(PROGRAM_DOF, seed=1)
     assert isinstance(big.jacobian(), Program) and big.jacobian().form == "program"
     assert random_dh_chain(PROGRAM_DOF - 1, seed=1).jacobian().form == "closed"
+    # a decimal twist angle (not a multiple of pi/2 written exactly): the program at any length, with
+    # cos(0.3) folded to a number; the closed form agrees
+    from symkin import SerialChain, coordinates
+    from symkin.program import prefers_program
+    q = coordinates("q_1:4")
+    dec = SerialChain.from_dh([dict(alpha=0, a=0, d=0, theta=q[0]), dict(alpha=sp.Rational(3, 10), a=1, d=0,
+                                                                           theta=q[1]),
+                               dict(alpha=0.5, a=2, d=sp.Rational(1, 2), theta=q[2])])
+    assert prefers_program(dec) and dec.jacobian().form == "program"
+    assert not any(f.args[0].is_number for f in dec.jacobian().expand().atoms(sp.cos, sp.sin))
+    vals = {c: sp.Rational(k + 1, 7) for k, c in enumerate(q)}
+    diff = (dec.jacobian().subs(vals) - dec.jacobian(form="closed").xreplace(vals)).evalf(30)
+    assert max(abs(x) for x in diff) < 1e-15  # alpha = 0.5 is a double: 16 digits
     with pytest.raises(ValueError, match="form must be"):
         robots.puma560().jacobian(form="fast")
     with pytest.raises(ValueError, match="point, link and task need form='closed'"):
@@ -100,7 +139,9 @@ def test_numpy_and_c_give_the_same_numbers_for_a_program():
     f = P.lambdify(params=ch.parameters)
     g = P.lambdify(backend="c-or-numpy", params=ch.parameters)
     np.testing.assert_allclose(f(q), g(q), atol=1e-13)
-    assert f(q).shape == (50, 6, 20) and f.ops == P.count_ops()
+    # the statements are compiled as they are (no CSE over an expanded form); numbers put in for
+    # the parameters can only fold some (a_6 + a_8 becomes one constant)
+    assert f(q).shape == (50, 6, 20) and P.count_ops() - 10 <= f.ops <= P.count_ops()
     with pytest.raises(ValueError, match="free symbols left after params"):
         P.lambdify()
 

@@ -127,6 +127,15 @@ class _Pinocchio:
         pin.updateFramePlacements(self.model, self.data)
         return self.data.oMf[self.frame].homogeneous
 
+    def jacobian(self, q):
+        """``[v; ω]`` of the tip frame's origin in the base axes, columns in symkin's joint order."""
+        self.pose(q)
+        qp = pin.neutral(self.model)
+        for jm, v in zip(self.joints, q):
+            qp[jm.idx_q:jm.idx_q + jm.nq] = (np.cos(v), np.sin(v)) if jm.nq == 2 else v
+        J = pin.computeFrameJacobian(self.model, self.data, qp, self.frame, pin.LOCAL_WORLD_ALIGNED)
+        return J[:, [jm.idx_v for jm in self.joints]]
+
 
 def _moving(path, tip):
     J = _joints(path)
@@ -224,6 +233,20 @@ def test_snap_tolerance_can_be_narrowed_or_turned_off():
     for bad in (-1e-4, 0.5, float("nan"), "1e-4", 1):
         with pytest.raises(RobotFileError, match="snap must be True, False or a tolerance"):
             from_urdf(IIWA, snap=bad)
+
+
+@pytest.mark.parametrize("key", sorted(FILES))
+def test_unsnapped_file_takes_the_float_route_and_matches_pinocchio(key, rng):
+    """snap=False: decimals kept as written, so form='auto' takes the program (numbers folded link by
+    link; the closed form of the 6-axis one takes 16 s and 13,000 operations) -- and it is right."""
+    path, tip = FILES[key]
+    chain = _chain(key, snap=False)
+    J = chain.jacobian()
+    assert J.form == "program" and _chain(key).jacobian().form == "closed"
+    f = J.lambdify()
+    peer = _Pinocchio(path.read_text(), tip, _moving(path, tip))
+    for q in rng.uniform(-np.pi, np.pi, (N_SAMPLES, chain.dof)):
+        np.testing.assert_allclose(f(q), peer.jacobian(q), rtol=0, atol=EXACT)
 
 
 def test_mimic_offsets_snap_as_angles_or_lengths():
