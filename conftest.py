@@ -105,6 +105,8 @@ SLOW_TESTS = (
     "tests/test_urdf.py::test_hostile_file_refused_quickly_in_one_line*",
     # A C compile of a 20-axis program.
     "tests/test_program.py::test_numpy_and_c_give_the_same_numbers_for_a_program",
+    # Closed forms of 9- and 10-axis chains (seconds each), for their operation counts.
+    "tests/test_program.py::test_program_is_never_larger_than_the_closed_form_from_nine_axes*",
     # The gcc export check of the C backend.
     "tests/test_numeric.py::test_c_export_compiles_with_gcc_and_matches*",
     # Hypothesis with 300 examples (as test_grammar_property.py).

@@ -437,10 +437,9 @@ class _Walk:
     are rotated. Any other rotary joint closes the group: ``B R(a, φ) C``
     is named (the entries ``r_{i,jk}``) and starts the next one.
 
-    Points are named only where asked for. The Jacobian needs none: its
-    vectors from each joint axis to the tip are differences within a group
-    plus whole groups' displacements ``δ_g = B_g u_g``, summed from the tip
-    backwards, so earlier links never appear in later columns.
+    Points are named only where asked for (FK, another frame). The Jacobian
+    needs none: :func:`jacobian_program` sums the vectors from each axis to
+    the tip backwards in the groups' own axes.
     """
 
     def __init__(self, chain, progress=None, max_ops=None):
@@ -496,8 +495,9 @@ class _Walk:
         """Close the group: name ``B R(a, φ) C`` as the next group's ``B``."""
         if self.pending[1] is None and self.pending[0] == sp.eye(3):
             return
-        R = (self.B * self._M()).applyfunc(sp.expand)
-        self.groups.append((self.B, self.u))
+        M = self._M()
+        R = (self.B * M).applyfunc(sp.expand)
+        self.groups.append((self.B, self.u, M))
         self.B = sp.Matrix(3, 3, [self.b.name(R[r, c], f"r_{hint}_{r + 1}{c + 1}") for r in range(3) for c in range(3)])
         self.pending, self.u = (sp.eye(3), None, sp.S.Zero, sp.eye(3)), sp.zeros(3, 1)
 
@@ -527,9 +527,10 @@ class _Walk:
                 self.pending = (C1, e, phi + sign * joint.angle, C2)
             else:
                 self.pending = (C1, axis, joint.angle, sp.eye(3))
-            z = (self.B * C1 * self.pending[3] * axis).applyfunc(sp.expand)
+            zb = (C1 * self.pending[3] * axis).applyfunc(sp.expand)  # the axis in B's axes
+            z = (self.B * zb).applyfunc(sp.expand)
             z = sp.Matrix([self.b.name(z[k], f"z_{i}_{'xyz'[k]}") for k in range(3)])
-            self.axes.append(("R", joint.variable, z, (len(self.groups), self.u)))
+            self.axes.append(("R", joint.variable, z, (len(self.groups), self.u, zb)))
             self._constant(link.post)
             return
         self._constant(link.pre)
@@ -543,25 +544,15 @@ class _Walk:
 
     # -- points and frames on demand ---------------------------------------
     def _group(self, g):
-        return self.groups[g] if g < len(self.groups) else (self.B, self.u)
+        """``(B, u at the end, M)`` of group ``g`` (the open last group: its ``M`` is None)."""
+        return self.groups[g] if g < len(self.groups) else (self.B, self.u, None)
 
     def delta(self, g):
         r"""``δ_g = B_g u_g``: the displacement across closed group ``g`` in {0}, named."""
         if g not in self._deltas:
-            d = self._rotate(*self.groups[g])
+            d = self._rotate(*self.groups[g][:2])
             self._deltas[g] = sp.Matrix([self.b.name(d[k], f"delta_{g + 1}_{'xyz'[k]}") for k in range(3)])
         return self._deltas[g]
-
-    def offset(self, start, end):
-        """The vector from point ``start = (g, u)`` to point ``end`` (later in the chain), in {0}, unnamed."""
-        (g1, u1), (g2, u2) = start, end
-        if g1 == g2:
-            return self._rotate(self._group(g1)[0], u2 - u1)
-        B1, U1 = self.groups[g1]
-        d = self._rotate(B1, U1 - u1) + self._rotate(self._group(g2)[0], u2)
-        for g in range(g1 + 1, g2):
-            d += self.delta(g)
-        return d
 
     def tip(self, j=None):
         """``(g, u)`` of frame ``j``'s origin (default: the last frame)."""
@@ -571,11 +562,7 @@ class _Walk:
     def point(self, j):
         r"""``{}^{0}\mathbf{O}_j``, named."""
         g, u = self.tip(j)
-        if g not in self._starts:
-            start = self.point_of_group(g)
-        else:
-            start = self._starts[g]
-        p = start + self._rotate(self._group(g)[0], u)
+        p = self.point_of_group(g) + self._rotate(self._group(g)[0], u)
         return sp.Matrix([self.b.name(p[k], f"p_{j}_{'xyz'[k]}") for k in range(3)])
 
     def point_of_group(self, g):
@@ -631,7 +618,21 @@ def jacobian_program(chain, frame: int = 0, progress: Callable | None = None,
 
     Column ``i``: ``z_i × ({}^{0}\mathbf{O}_N - o_i)`` over ``z_i`` for a
     rotary joint, ``z_i`` over 0 for a prismatic one (``z_i`` the joint axis
-    and ``o_i`` a point on it, both in {0}, named as the propagation passes).
+    in {0}, ``o_i`` a point on it). The vector ``ρ_i`` from the axis to the
+    tip is built from the tip backwards in the axes of the named rotation
+    ``B`` of the joint's group of parallel axes (see :class:`_Walk`), where
+    the offsets are plain sums of lengths: ``ρ_i = (u_j - u_i) + ρ_j`` from
+    the next axis ``j`` in the group, one sparse rotation step between
+    groups; the column is ``B (ẑ_B × ρ_i)`` and no offset is rotated into
+    {0} -- the customised symbolic model's way (Khalil and Kleinfinger).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.program import jacobian_program
+    >>> p = jacobian_program(robots.planar_3r())
+    >>> p.assignments[-2:]              # ρ_1 in the base axes, from ρ_2
+    ((rho_1_x, c_1*l_1 + rho_2_x), (rho_1_y, l_1*s_1 + rho_2_y))
 
     Parameters
     ----------
@@ -649,18 +650,32 @@ def jacobian_program(chain, frame: int = 0, progress: Callable | None = None,
     """
     w = _Walk(chain, progress, max_ops)
     b = w.b
-    cols = {}
-    after, rho = w.tip(), sp.zeros(3, 1)  # from the tip backwards: rho_i = (o_j - o_i) + rho_j
+    cols, made = {}, {}
+    # From the tip backwards, each vector from a rotary axis to the tip described in the axes of its
+    # group's named rotation B_g (where the offsets u are): rho_i = (u_j - u_i) + rho_j within a group,
+    # and one step M_g = B_g^T B_{g+1} (a few products of c_φ, s_φ) from a group to the one before it.
+    # The column is then B_g (zb × rho_i), zb the axis in B_g's axes (a ± unit vector, usually): no
+    # offset is ever rotated into {0}.
+    ag, au = w.tip()
+    rho = sp.zeros(3, 1)
     for c in range(len(w.axes) - 1, -1, -1):
         kind, q, z, o = w.axes[c]
-        if kind == "R":
-            r = w.offset(o, after) + rho
-            rho = sp.Matrix([b.name(r[k], f"rho_{c + 1}_{'xyz'[k]}") for k in range(3)])
-            after = o
-            v = [z[1] * rho[2] - z[2] * rho[1], z[2] * rho[0] - z[0] * rho[2], z[0] * rho[1] - z[1] * rho[0]]
-            cols[c] = v + list(z)
-        else:
+        if kind != "R":
             cols[c] = list(z) + [0, 0, 0]
+            continue
+        g, u, zb = o
+        while ag > g:  # back to the start of group ag, then into group ag - 1's axes
+            B, U, M = w._group(ag - 1)
+            rho = (M * (au + rho)).applyfunc(sp.expand)
+            ag, au = ag - 1, U
+        r = (au - u + rho).applyfunc(w._collect)
+        rho = sp.Matrix([b.name(r[k], f"rho_{c + 1}_{'xyz'[k]}") for k in range(3)])
+        au = u
+        cross = tuple(sp.expand(x) for x in zb.cross(rho))
+        if (g, cross) not in made:  # two axes on one line (moved along it) share z × rho
+            B = w._group(g)[0]
+            made[(g, cross)] = list((B * sp.Matrix(cross)).applyfunc(sp.expand))
+        cols[c] = made[(g, cross)] + list(z)
     cols = [cols[c] for c in range(len(w.axes))]
     J = sp.Matrix(6, len(cols), lambda r, c: cols[c][r]) if cols else sp.zeros(6, 0)
     if frame:

@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 from symkin import robots
-from symkin.program import PROGRAM_DOF, Program, fk_program, jacobian_program, velocities_program
+from symkin.program import PROGRAM_DOF, Program, fk_program, jacobian_program
 from symkin.random_chains import random_dh_chain
 
 
@@ -96,6 +96,18 @@ def test_operation_count_grows_linearly():
         per_axis[n] = jacobian_program(random_dh_chain(n, seed=0)).count_ops() / n
     assert max(per_axis.values()) <= 40, per_axis
     assert per_axis[30] <= 1.5 * per_axis[12], per_axis  # linear: the per-axis cost does not grow
+
+
+@pytest.mark.parametrize("n", [PROGRAM_DOF, PROGRAM_DOF + 1])
+def test_program_is_never_larger_than_the_closed_form_from_nine_axes(n):
+    """Where form='auto' picks the program it is no bigger than the closed form after CSE (counts, not times)."""
+    from symkin import count_ops_cse
+
+    for seed in range(4):
+        ch = random_dh_chain(n, seed)
+        assert ch.jacobian().form == "program"
+        program, closed = ch.jacobian().count_ops(), count_ops_cse(ch.jacobian(form="closed").matrix)
+        assert program <= closed, (n, seed, program, closed)
 
 
 def test_auto_form_and_its_errors():
