@@ -61,12 +61,15 @@ NUMERIC_ALGORITHM_OPS = 60  # per general link; see the module docstring
 
 
 def program_route(n, seed):
-    ch = random_dh_chain(n, seed)
+    """Timed without tracemalloc (it slows SymPy several times over); the peak from a second, traced run."""
     clear_cache()
-    tracemalloc.start()
     t0 = time.process_time()
+    ch = random_dh_chain(n, seed)
     P = ch.jacobian(form="program")
     t = time.process_time() - t0
+    clear_cache()
+    tracemalloc.start()
+    random_dh_chain(n, seed).jacobian(form="program")
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
     return {"time": t, "ops": P.count_ops(), "peak_mb": peak / 2**20, "kinds": "".join(ch.kinds)}

@@ -450,6 +450,28 @@ class SerialChain:
             self.__dict__["_velocities"] = cached
         return cached
 
+    def link_accelerations(self, simplify=_simplify, progress=None):
+        r"""Angular and linear accelerations of every frame, outward from the base (eqs. 13–16 differentiated).
+
+        The default result is cached on the chain; see
+        :func:`symkin.acceleration.link_accelerations`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().link_accelerations()[2].omega_dot.T
+        Matrix([[0, 0, theta_1_ddot + theta_2_ddot]])
+        """
+        from .acceleration import link_accelerations
+
+        if simplify is not _simplify:
+            return link_accelerations(self, simplify, progress)
+        cached = self.__dict__.get("_accelerations")
+        if cached is None:
+            cached = link_accelerations(self, _simplify, progress)
+            self.__dict__["_accelerations"] = cached
+        return cached
+
     # -- Jacobians and statics (symkin.jacobians, symkin.statics) -----------
     def jacobian(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
                  progress=None):
@@ -499,6 +521,70 @@ class SerialChain:
             return jacobian(self, frame, point, link, simplify=self.simplify, task=task)
         if key not in cache:
             cache[key] = jacobian(self, frame, point, link, task=task)
+        return cache[key]
+
+    def jacobian_dot(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
+                     progress=None):
+        """``J̇``, the time derivative of :meth:`jacobian` (same arguments); see :func:`symkin.hessian.jacobian_dot`.
+
+        ``form`` as for :meth:`jacobian` (the program form: the last frame's
+        origin, all six rows, :func:`symkin.program.jacobian_dot_program`).
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().jacobian_dot().shape
+        (6, 2)
+        """
+        return self._one_up("jacobian_dot", frame, point, link, task, form, progress)
+
+    def jacobian_dot_rates(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
+                           progress=None):
+        """``J̇ q̇``, the velocity-product term of ``V̇ = J q̈ + J̇ q̇``; see :func:`symkin.hessian.jacobian_dot_rates`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().jacobian_dot_rates().shape
+        (6, 1)
+        """
+        return self._one_up("jacobian_dot_rates", frame, point, link, task, form, progress)
+
+    def hessian(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
+                progress=None):
+        """The kinematic Hessian ``∂J/∂q`` (``n × rows × n``); see :func:`symkin.hessian.hessian`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().hessian().shape
+        (2, 6, 2)
+        """
+        return self._one_up("hessian", frame, point, link, task, form, progress)
+
+    def _one_up(self, what, frame, point, link, task, form, progress):
+        from . import hessian as closed
+        from . import program, program_dot
+
+        if form not in ("auto", "closed", "program"):
+            raise ValueError(f"form must be 'auto', 'closed' or 'program', not {form!r}")
+        plain = point is None and link is None and task is None
+        if form == "program" or (form == "auto" and plain and program.prefers_program(self)):
+            if not plain:
+                raise ValueError("the program form is for the last frame's origin, all six rows: "
+                                 "point, link and task need form='closed'")
+            key = (what, "program", frame)
+            maker = getattr(program_dot, f"{what}_program")
+        else:
+            key = (what, frame, None if point is None else as_vector3(point, "point"), link,
+                   task if task is None or isinstance(task, str) else tuple(task))
+            maker = None
+        cache = self.__dict__.setdefault("_jacobians", {})
+        if key not in cache:
+            if maker is not None:
+                cache[key] = maker(self, self._check_index(frame), progress)
+            else:
+                cache[key] = getattr(closed, what)(self, frame, point, link, task)
         return cache[key]
 
     def analytical_jacobian(self, euler: str = "ZYX", frame: int = 0, intrinsic: bool = True, angles=None):

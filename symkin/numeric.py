@@ -133,6 +133,15 @@ def prepare(args, expr, params):
     exported code always agree.
     """
     flat, spec = _flatten_args(args)
+    if isinstance(expr, sp.NDimArray):  # a kinematic Hessian (n, 6, n): entries in C order
+        shape = tuple(int(k) for k in expr.shape)
+        expr = sp.ImmutableMatrix(len(expr), 1, list(sp.flatten(expr.tolist())))
+        expr = _substitute(expr, params)
+        free = expr.free_symbols - set(flat)
+        if free:
+            names = ", ".join(sorted(map(str, free)))
+            raise ValueError(f"free symbols left after params: {names}; add them to args or give values in params")
+        return flat, spec, list(expr), shape
     if isinstance(expr, sp.MatrixBase):
         expr = sp.ImmutableMatrix(expr)
         shape = (expr.rows,) if expr.cols == 1 and expr.rows > 1 else expr.shape  # a column vector gives (..., n)
@@ -382,6 +391,7 @@ def prepare_program(args, program, params):
     flat, spec = _flatten_args(args)
     out = program.outputs
     shape = (out.rows,) if out.cols == 1 and out.rows > 1 else out.shape
+    shape = getattr(program, "array_shape", None) or shape  # a Hessian's (n, 6, n), its rows stacked
     reps, entries = program.cse()
     rep = param_map(params, program.free_symbols)
     if rep:

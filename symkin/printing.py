@@ -499,6 +499,11 @@ _KINDS = {
     "twist": "{}^{%(ref)s}\\mathbf{t}_{%(i)s}",
     "O": "{}^{%(ref)s}\\mathbf{O}_{%(i)s}",
     "J": "{}^{%(ref)s}[J]",
+    "omega_dot": "{}^{%(ref)s}\\dot{\\omega}_{%(i)s}",
+    "V_dot": "{}^{%(ref)s}\\dot{\\mathbf{V}}_{%(i)s}",
+    "twist_dot": "{}^{%(ref)s}\\dot{\\mathbf{t}}_{%(i)s}",
+    "J_dot": "{}^{%(ref)s}[\\dot{J}]",
+    "H": "{}^{%(ref)s}[H]",
     "omega_s": "{}^{%(ref)s}\\omega_{%(i)s}^{s}",
     "omega_b": "{}^{%(ref)s}\\omega_{%(i)s}^{b}",
     "E_s": "[E_s]",
@@ -524,7 +529,8 @@ def quantity(kind: str, i=None, ref=None) -> str:
 
     Parameters
     ----------
-    kind : {"R", "T", "Omega_R", "Omega_L", "omega", "V", "twist", "O", "J", "omega_s", "omega_b", "E_s", "E_b"}
+    kind : {"R", "T", "Omega_R", "Omega_L", "omega", "V", "twist", "O", "J", "omega_s", "omega_b", "E_s", "E_b", \
+"omega_dot", "V_dot", "twist_dot", "J_dot", "H"}
     i : int or str
         The moving frame (``3``, ``"Tool"``): letters and digits only. A
         label of two or more letters is set upright (``\mathrm{Tool}``),
@@ -556,5 +562,5 @@ def quantity(kind: str, i=None, ref=None) -> str:
     if kind in ("omega_s", "omega_b") and i is None:
         return r"\omega^{%s}" % kind[-1]
     if ref is None:
-        ref = i if kind in ("omega", "V") else 0
+        ref = i if kind in ("omega", "V", "omega_dot", "V_dot") else 0
     return _KINDS[kind] % {"ref": _frame(ref), "i": _frame(i) if i is not None else ""}

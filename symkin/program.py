@@ -49,8 +49,7 @@ from collections.abc import Callable, Mapping
 
 import sympy as sp
 
-from .coords import Coordinate
-from .rotation import rot
+from .walk import _Builder, _columns, _constant_trig, _fold, _refuse_mimic, _trig_names, _Walk
 
 __all__ = ["Program", "prefers_program", "jacobian_program", "fk_program", "twist_program", "statics_program", "velocities_program",
            "PROGRAM_DOF"]
@@ -97,17 +96,6 @@ def prefers_program(chain) -> bool:
     return False
 
 
-def _constant_trig(e) -> set:
-    """``cos(3927/2500)``, ``sin(0.2618)``: trigonometric functions of a number that SymPy left unevaluated."""
-    return {f for f in sp.sympify(e).atoms(sp.sin, sp.cos, sp.tan) if f.args[0].is_number}
-
-
-def _fold(e):
-    """``cos(3927/2500)`` → a 30-digit float, so the products it enters fold as the propagation goes."""
-    trig = _constant_trig(e)
-    return e.xreplace({f: f.evalf(30) for f in trig}) if trig else e
-
-
 class Program:
     r"""A result as named intermediates ``u_k = f_k(q, u_1..u_{k-1})`` and outputs in terms of them.
 
@@ -142,8 +130,10 @@ class Program:
     form = "program"
 
     def __init__(self, assignments, outputs, inputs, kind: str, frame=None, name: str = "program",
-                 share: bool = True):
+                 share: bool = True, array_shape=None):
         outputs = sp.ImmutableMatrix(outputs)
+        #: for a Hessian: the shape ``(n, 6, n)`` whose C-order entries the outputs' rows hold (lambdify gives it)
+        self.array_shape = None if array_shape is None else tuple(array_shape)
         assignments = _live(assignments, outputs)
         if share:
             taken = {str(s) for s, _ in assignments} | {str(s) for s in outputs.free_symbols}
@@ -360,231 +350,6 @@ def _live(assignments, outputs) -> tuple:
     return tuple(reversed(keep))
 
 
-class _Builder:
-    """Names intermediates as they are made; atoms and ±atom are not named (they cost nothing)."""
-
-    def __init__(self, taken):
-        self.assignments = []
-        self.taken = {str(s) for s in taken}
-        self.known = {}  # expression -> its name: a quantity met twice (two joints on one axis) is named once
-
-    def name(self, expr, hint: str):
-        expr = sp.sympify(expr)
-        if expr.is_Atom or (expr.is_Mul and len(expr.args) == 2 and expr.args[0] in (-1, 1)
-                            and expr.args[1].is_Atom):
-            return expr
-        if expr in self.known:
-            return self.known[expr]
-        if -expr in self.known:
-            return -self.known[-expr]
-        base, k = hint, 1
-        while hint in self.taken:
-            k += 1
-            hint = f"{base}_{k}"
-        self.taken.add(hint)
-        s = sp.Symbol(hint, real=True)
-        self.assignments.append((s, expr))
-        self.known[expr] = s
-        return s
-
-
-def _trig_names(b, expr, cache):
-    """Name ``cos``/``sin`` of coordinate arguments in ``expr`` (``c_3``, ``s_3``), once each."""
-    rep = {}
-    for f in expr.atoms(sp.cos, sp.sin):
-        if not f.args[0].atoms(Coordinate):
-            continue
-        if f not in cache:
-            coords = sorted(f.args[0].atoms(Coordinate), key=sp.default_sort_key)
-            idx = "".join(_index(c) for c in coords)
-            cache[f] = b.name(f, ("c_" if isinstance(f, sp.cos) else "s_") + idx)
-        rep[f] = cache[f]
-    return expr.xreplace(rep) if rep else expr
-
-
-def _index(c):
-    name = c.base_name if hasattr(c, "base_name") else c.name
-    return name.split("_", 1)[1] if "_" in name else name
-
-
-def _refuse_mimic(chain):
-    mimic = [i for i, l in enumerate(chain.links, start=1) if l.kind not in ("R", "P", "fixed")]
-    if mimic:
-        raise ValueError(f"{chain.name}: the program form takes R, P and fixed joints; link {mimic[0]} is a "
-                         f"{chain.links[mimic[0] - 1].kind} joint (use form='closed')")
-
-
-def _parallel(u, a) -> int:
-    """+1 if ``u == a``, -1 if ``u == -a``, 0 otherwise (exactly; symbolic entries must cancel)."""
-    for sign in (1, -1):
-        if all(sp.expand(u[k] - sign * a[k]) == 0 for k in range(3)):
-            return sign
-    return 0
-
-
-class _Walk:
-    r"""Base-frame kinematics link by link, with rotations about one axis merged before they are named.
-
-    The chain is cut into *groups*. Within a group the rotation of the
-    current frame is ``B · R(a, φ) · C``: ``B`` the group's named rotation
-    (entries are symbols), ``R(a, φ)`` a pending rotation about the constant
-    axis ``a`` by an angle sum ``φ`` and ``C`` a pending constant rotation;
-    a point is ``P_g + B u`` with ``u`` an offset in ``B``'s axes. A joint
-    whose axis is ``±a`` (parallel axes: planar groups, ``α = 0`` or ``±π``
-    between them) adds ``±q`` to ``φ`` -- so ``c_{23} = cos(q_2 + q_3)`` is
-    named once, as a hand derivation writes it, instead of a 3 × 3 product
-    -- and offsets along a group collect (``d_6 + d_7 + q_7``) before they
-    are rotated. Any other rotary joint closes the group: ``B R(a, φ) C``
-    is named (the entries ``r_{i,jk}``) and starts the next one.
-
-    Points are named only where asked for (FK, another frame). The Jacobian
-    needs none: :func:`jacobian_program` sums the vectors from each axis to
-    the tip backwards in the groups' own axes.
-    """
-
-    def __init__(self, chain, progress=None, max_ops=None):
-        _refuse_mimic(chain)
-        self.chain = chain
-        self.b = _Builder(set().union(*[l.transform().free_symbols for l in chain.links]) if chain.links else set())
-        self.trig = {}
-        self.trig_symbols = set()
-        self.groups = []  # closed groups: (B, u at the end)
-        self.B = sp.eye(3)
-        self.pending = (sp.eye(3), None, sp.S.Zero, sp.eye(3))  # (C1, e, φ, C2): C1 R(e, φ) C2
-        self.u = sp.zeros(3, 1)
-        self.states = [self._state()]
-        self.axes = []  # (kind, coordinate, axis in {0}, (group, u) of a point on the axis or None)
-        self._frames, self._deltas, self._starts = {}, {}, {0: sp.zeros(3, 1)}
-        n = len(chain.links)
-        for i, link in enumerate(chain.links, start=1):
-            if progress is not None:
-                progress(i - 1, n)
-            self._link(i, link)
-            self.states.append(self._state())
-            if max_ops is not None:
-                ops = sum(sp.count_ops(e) for _, e in self.b.assignments)
-                if ops > max_ops:
-                    raise ValueError(f"{chain.name}: the program passes max_ops={max_ops} operations at link {i}")
-        if progress is not None:
-            progress(n, n)
-
-    # -- the pending rotation -------------------------------------------
-    def _state(self):
-        return (len(self.groups), self.B, self.pending, self.u)
-
-    def _M(self, pending=None):
-        """``C_1 R(e, φ) C_2`` with the sine and cosine of ``φ`` named."""
-        C1, e, phi, C2 = self.pending if pending is None else pending
-        if e is None:
-            return C1
-        R = rot(e, phi).applyfunc(lambda x: _trig_names(self.b, x, self.trig))
-        self.trig_symbols.update(self.trig.values())
-        return (C1 * R * C2).applyfunc(sp.expand)
-
-    def _collect(self, e):
-        """``a_6 c_6 + a_8 c_6 + d_7 + d_9`` as ``c_6 (a_6 + a_8) + d_7 + d_9``: lengths summed before they are rotated."""
-        e = sp.expand(e)
-        syms = sorted(e.free_symbols & self.trig_symbols, key=sp.default_sort_key)
-        return sp.collect(e, syms) if syms else e
-
-    def _rotate(self, B, u):
-        """``B u`` (``u`` collected first), not expanded."""
-        return B * u.applyfunc(self._collect)
-
-    def _flush(self, hint):
-        """Close the group: name ``B R(a, φ) C`` as the next group's ``B``."""
-        if self.pending[1] is None and self.pending[0] == sp.eye(3):
-            return
-        M = self._M()
-        R = (self.B * M).applyfunc(sp.expand)
-        self.groups.append((self.B, self.u, M))
-        self.B = sp.Matrix(3, 3, [self.b.name(R[r, c], f"r_{hint}_{r + 1}{c + 1}") for r in range(3) for c in range(3)])
-        self.pending, self.u = (sp.eye(3), None, sp.S.Zero, sp.eye(3)), sp.zeros(3, 1)
-
-    def _constant(self, T):
-        T = T.applyfunc(_fold)
-        t = T[:3, 3]
-        if any(e != 0 for e in t):
-            self.u = (self.u + self._M() * t).applyfunc(sp.expand)
-        C1, e, phi, C2 = self.pending
-        if e is None:
-            self.pending = ((C1 * T[:3, :3]).applyfunc(sp.expand), e, phi, C2)
-        else:
-            self.pending = (C1, e, phi, (C2 * T[:3, :3]).applyfunc(sp.expand))
-
-    def _link(self, i, link):
-        joint = link.joint
-        if link.kind == "R":
-            axis = sp.Matrix(joint.axis)
-            C1, e, phi, C2 = self.pending
-            after = (C2 * link.pre[:3, :3].applyfunc(_fold) * axis).applyfunc(sp.expand)
-            sign = 0 if e is None else _parallel(after, e)  # the joint turns about the pending axis: merge
-            if e is not None and not sign:
-                self._flush(i - 1)  # names {0}_{i-1}[R]
-            self._constant(link.pre)
-            C1, e, phi, C2 = self.pending
-            if sign:
-                self.pending = (C1, e, phi + sign * joint.angle, C2)
-            else:
-                self.pending = (C1, axis, joint.angle, sp.eye(3))
-            zb = (C1 * self.pending[3] * axis).applyfunc(sp.expand)  # the axis in B's axes
-            z = (self.B * zb).applyfunc(sp.expand)
-            z = sp.Matrix([self.b.name(z[k], f"z_{i}_{'xyz'[k]}") for k in range(3)])
-            self.axes.append(("R", joint.variable, z, (len(self.groups), self.u, zb)))
-            self._constant(link.post)
-            return
-        self._constant(link.pre)
-        if link.kind == "P":
-            Me = self._M() * sp.Matrix(joint.axis)
-            z = (self.B * Me).applyfunc(sp.expand)
-            z = sp.Matrix([self.b.name(z[k], f"z_{i}_{'xyz'[k]}") for k in range(3)])
-            self.u = (self.u + Me * joint.displacement).applyfunc(sp.expand)
-            self.axes.append(("P", joint.variable, z, None))
-        self._constant(link.post)
-
-    # -- points and frames on demand ---------------------------------------
-    def _group(self, g):
-        """``(B, u at the end, M)`` of group ``g`` (the open last group: its ``M`` is None)."""
-        return self.groups[g] if g < len(self.groups) else (self.B, self.u, None)
-
-    def delta(self, g):
-        r"""``δ_g = B_g u_g``: the displacement across closed group ``g`` in {0}, named."""
-        if g not in self._deltas:
-            d = self._rotate(*self.groups[g][:2])
-            self._deltas[g] = sp.Matrix([self.b.name(d[k], f"delta_{g + 1}_{'xyz'[k]}") for k in range(3)])
-        return self._deltas[g]
-
-    def tip(self, j=None):
-        """``(g, u)`` of frame ``j``'s origin (default: the last frame)."""
-        g, B, pending, u = self.states[len(self.chain.links) if j is None else j]
-        return g, u
-
-    def point(self, j):
-        r"""``{}^{0}\mathbf{O}_j``, named."""
-        g, u = self.tip(j)
-        p = self.point_of_group(g) + self._rotate(self._group(g)[0], u)
-        return sp.Matrix([self.b.name(p[k], f"p_{j}_{'xyz'[k]}") for k in range(3)])
-
-    def point_of_group(self, g):
-        """Where group ``g`` starts, in {0}: the sum of the groups before it, named."""
-        if g not in self._starts:
-            p = self.point_of_group(g - 1) + self.delta(g - 1)
-            self._starts[g] = sp.Matrix([self.b.name(p[k], f"p_g{g}_{'xyz'[k]}") for k in range(3)])
-        return self._starts[g]
-
-    def rotation(self, j):
-        r"""``{}^{0}_{j}[R]``, named."""
-        if j not in self._frames:
-            g, B, pending, u = self.states[j]
-            if pending[1] is None and pending[0] == sp.eye(3):
-                self._frames[j] = B
-            else:
-                R = (B * self._M(pending)).applyfunc(sp.expand)
-                self._frames[j] = sp.Matrix(3, 3, [self.b.name(R[r, c], f"r_{j}_{r + 1}{c + 1}")
-                                                   for r in range(3) for c in range(3)])
-        return self._frames[j]
-
-
 def fk_program(chain, frame: int = 0, progress: Callable | None = None) -> Program:
     r"""``{}^{0}_{N}T`` (or described in ``frame``) as a program.
 
@@ -620,7 +385,7 @@ def jacobian_program(chain, frame: int = 0, progress: Callable | None = None,
     rotary joint, ``z_i`` over 0 for a prismatic one (``z_i`` the joint axis
     in {0}, ``o_i`` a point on it). The vector ``ρ_i`` from the axis to the
     tip is built from the tip backwards in the axes of the named rotation
-    ``B`` of the joint's group of parallel axes (see :class:`_Walk`), where
+    ``B`` of the joint's group of parallel axes (see :class:`symkin.walk._Walk`), where
     the offsets are plain sums of lengths: ``ρ_i = (u_j - u_i) + ρ_j`` from
     the next axis ``j`` in the group, one sparse rotation step between
     groups; the column is ``B (ẑ_B × ρ_i)`` and no offset is rotated into
@@ -648,40 +413,12 @@ def jacobian_program(chain, frame: int = 0, progress: Callable | None = None,
     ----------
     Ghosal, lecture 19, eqs. 13-18 (the columns are the rates' contributions).
     """
-    w = _Walk(chain, progress, max_ops)
-    b = w.b
-    cols, made = {}, {}
-    # From the tip backwards, each vector from a rotary axis to the tip described in the axes of its
-    # group's named rotation B_g (where the offsets u are): rho_i = (u_j - u_i) + rho_j within a group,
-    # and one step M_g = B_g^T B_{g+1} (a few products of c_φ, s_φ) from a group to the one before it.
-    # The column is then B_g (zb × rho_i), zb the axis in B_g's axes (a ± unit vector, usually): no
-    # offset is ever rotated into {0}.
-    ag, au = w.tip()
-    rho = sp.zeros(3, 1)
-    for c in range(len(w.axes) - 1, -1, -1):
-        kind, q, z, o = w.axes[c]
-        if kind != "R":
-            cols[c] = list(z) + [0, 0, 0]
-            continue
-        g, u, zb = o
-        while ag > g:  # back to the start of group ag, then into group ag - 1's axes
-            B, U, M = w._group(ag - 1)
-            rho = (M * (au + rho)).applyfunc(sp.expand)
-            ag, au = ag - 1, U
-        r = (au - u + rho).applyfunc(w._collect)
-        rho = sp.Matrix([b.name(r[k], f"rho_{c + 1}_{'xyz'[k]}") for k in range(3)])
-        au = u
-        cross = tuple(sp.expand(x) for x in zb.cross(rho))
-        if (g, cross) not in made:  # two axes on one line (moved along it) share z × rho
-            B = w._group(g)[0]
-            made[(g, cross)] = list((B * sp.Matrix(cross)).applyfunc(sp.expand))
-        cols[c] = made[(g, cross)] + list(z)
-    cols = [cols[c] for c in range(len(w.axes))]
+    w, cols = _columns(chain, progress, max_ops)
     J = sp.Matrix(6, len(cols), lambda r, c: cols[c][r]) if cols else sp.zeros(6, 0)
     if frame:
         Rj = w.rotation(chain._check_index(frame)).T
         J = sp.Matrix.vstack((Rj * J[:3, :]).applyfunc(sp.expand), (Rj * J[3:, :]).applyfunc(sp.expand))
-    return Program(b.assignments, J, chain.coordinates, "jacobian", frame, chain.name)
+    return Program(w.b.assignments, J, chain.coordinates, "jacobian", frame, chain.name)
 
 
 def twist_program(chain, frame: int = 0, progress: Callable | None = None) -> Program:

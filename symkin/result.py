@@ -47,7 +47,7 @@ from sympy.core.basic import Basic
 from sympy.core.containers import Tuple
 from sympy.core.numbers import Integer
 
-__all__ = ["MatrixResult", "FrameVector", "AngularQuantity"]
+__all__ = ["MatrixResult", "ArrayResult", "FrameVector", "AngularQuantity"]
 
 _Plain = sp.ImmutableDenseMatrix
 
@@ -180,6 +180,98 @@ class MatrixResult(_Plain):
     def describe(self) -> str:
         """One line saying what this result is (its metadata, in words)."""
         return f"{type(self).__name__} {self.rows}x{self.cols}"
+
+
+_PlainArray = sp.ImmutableDenseNDimArray
+
+
+def _rebuild_array(cls, array, meta):
+    return cls._result(array, **meta)
+
+
+class ArrayResult(_PlainArray):
+    """Base of symkin's array-valued results (a kinematic Hessian): an ``ImmutableDenseNDimArray`` with metadata.
+
+    The array counterpart of :class:`MatrixResult`: to SymPy and numpy it
+    is the plain array (``sympy.Array(H)``, ``np.array(H.tolist())``,
+    indexing, ``subs``, ``diff``, arithmetic give the plain array's
+    answers and plain arrays), ``H == H.array`` with equal hashes, and the
+    metadata lives on the result only.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin.result import ArrayResult
+    >>> a = ArrayResult._result(sp.Array([[[1, 2]], [[3, 4]]]))
+    >>> a.shape, a == a.array, type(2 * a).__name__, type(a[0]).__name__
+    ((2, 1, 2), True, 'ImmutableDenseNDimArray', 'ImmutableDenseNDimArray')
+    """
+
+    _meta: tuple = ()
+    _latex_label = None
+    form = "closed"
+
+    def __new__(cls, *args, **kwargs):
+        return _PlainArray(*args, **kwargs)
+
+    @classmethod
+    def _new(cls, *args, **kwargs):
+        return _PlainArray._new(*args, **kwargs)
+
+    @property
+    def func(self):
+        return _PlainArray
+
+    @classmethod
+    def _result(cls, array, **meta):
+        """Build a result from an array (anything ``ImmutableDenseNDimArray`` takes) and metadata."""
+        unknown = set(meta) - set(cls._meta)
+        if unknown:
+            raise TypeError(f"{cls.__name__} has no metadata {sorted(unknown)}")
+        plain = array.array if isinstance(array, ArrayResult) else _PlainArray(array)
+        obj = Basic.__new__(cls, *plain.args)
+        obj._shape, obj._array, obj._rank, obj._loop_size = plain._shape, plain._array, plain._rank, plain._loop_size
+        obj._plain = plain
+        for name in cls._meta:
+            object.__setattr__(obj, name, meta.get(name))
+        return obj
+
+    def __hash__(self):
+        return hash(self._plain)
+
+    def __eq__(self, other):
+        return self._plain == (other._plain if isinstance(other, ArrayResult) else other)
+
+    def __ne__(self, other):
+        return not self == other
+
+    def __reduce_ex__(self, protocol):
+        return _rebuild_array, (type(self), self.array, {k: getattr(self, k) for k in self._meta})
+
+    def __reduce__(self):
+        return self.__reduce_ex__(2)
+
+    @property
+    def array(self) -> sp.ImmutableDenseNDimArray:
+        """The entries as a plain ``ImmutableDenseNDimArray`` (no metadata)."""
+        return self._plain
+
+    def _lambdify_args(self):
+        raise NotImplementedError(f"{type(self).__name__} does not say its arguments")
+
+    def _default_params(self):
+        return None
+
+    def lambdify(self, backend: str = "numpy", params=None):
+        """A broadcasting numeric function: a batch of shape ``S`` gives ``S + self.shape``."""
+        from .numeric import lambdify
+
+        if params is None:
+            params = self._default_params()
+        return lambdify(list(self._lambdify_args()), self.array, backend=backend, params=params)
+
+    def _sympyrepr(self, printer) -> str:
+        return printer._print(self.array)
 
 
 def _chain_args(chain):
