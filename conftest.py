@@ -26,6 +26,8 @@ import pytest
 
 #: The tier of every test module under tests/ (path relative to tests/).
 TIERS = {
+    "test_acceleration.py": "numeric",
+    "test_acceleration_pinocchio.py": "peer",
     "test_analytical_pose.py": "numeric",
     "test_angular_numeric.py": "numeric",
     "test_angular_peers.py": "peer",
@@ -105,6 +107,10 @@ SLOW_TESTS = (
     "tests/test_urdf.py::test_hostile_file_refused_quickly_in_one_line*",
     # A C compile of a 20-axis program.
     "tests/test_program.py::test_numpy_and_c_give_the_same_numbers_for_a_program",
+    # J-dot and Hessians of 7-axis arms and of programs against differences (seconds each).
+    "tests/test_acceleration.py::*[[]panda]",
+    "tests/test_acceleration.py::test_programs_equal_the_closed_forms*",
+    "tests/test_acceleration.py::test_twenty_axis*",
     # Closed forms of 9- and 10-axis chains (seconds each), for their operation counts.
     "tests/test_program.py::test_program_is_never_larger_than_the_closed_form_from_nine_axes*",
     # The gcc export check of the C backend.

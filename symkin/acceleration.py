@@ -49,6 +49,9 @@ __all__ = ["FrameAcceleration", "LinkAccelerations", "link_accelerations", "MAX_
 
 #: The size limit of one link's closed-form accelerations (``count_ops``), see :func:`link_accelerations`.
 MAX_OPS = 40_000
+#: :meth:`LinkAccelerations.in_frame` simplifies the rotated components up to this size (a 7-axis arm's
+#: last link, about 10,000 operations, would take 40 s); larger ones are kept as rotated products.
+SIMPLIFY_OPS = 2_000
 
 
 @dataclass(frozen=True)
@@ -129,7 +132,10 @@ class LinkAccelerations(Sequence):
         return self._chain
 
     def in_frame(self, j: int) -> "LinkAccelerations":
-        r"""The same accelerations described in frame {j}: ``{}^{j}\dot{ω}_i = {}^{j}_{i}R\,{}^{i}\dot{ω}_i``."""
+        r"""The same accelerations described in frame {j}: ``{}^{j}\dot{ω}_i = {}^{j}_{i}R\,{}^{i}\dot{ω}_i``.
+
+        Components are simplified when they are small (:data:`SIMPLIFY_OPS`).
+        """
         j = self._chain._check_index(j)
         out = []
         for e in self._entries:
@@ -137,8 +143,9 @@ class LinkAccelerations(Sequence):
                 out.append(e)
                 continue
             R = self._chain.rotation(e.frame, j)
-            wd = _simplify(matmul(R, e.omega_dot.matrix), group="rates")
-            a = _simplify(matmul(R, e.v_dot.matrix), group="rates")
+            wd, a = matmul(R, e.omega_dot.matrix), matmul(R, e.v_dot.matrix)
+            if sp.count_ops(list(e.omega_dot) + list(e.v_dot)) <= SIMPLIFY_OPS:
+                wd, a = _simplify(wd, group="rates"), _simplify(a, group="rates")
             out.append(FrameAcceleration(e.frame, sp.ImmutableMatrix(wd), sp.ImmutableMatrix(a), j, self._chain))
         return LinkAccelerations(self._chain, out, j)
 

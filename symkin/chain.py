@@ -587,6 +587,50 @@ class SerialChain:
                 cache[key] = getattr(closed, what)(self, frame, point, link, task)
         return cache[key]
 
+    # -- inverse velocity kinematics (symkin.inverse) ------------------------
+    def inverse_jacobian(self, frame: int | None = None, task=None):
+        """Closed-form ``J⁻¹`` of a square Jacobian, with its singular set; see :func:`symkin.inverse.inverse_jacobian`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().inverse_jacobian().shape
+        (2, 2)
+        """
+        from .inverse import inverse_jacobian
+
+        cache = self.__dict__.setdefault("_jacobians", {})
+        key = ("inverse", frame, task if task is None or isinstance(task, str) else tuple(task))
+        if key not in cache:
+            cache[key] = inverse_jacobian(self, frame, task)
+        return cache[key]
+
+    def joint_rates(self, twist, frame: int | None = None, task=None, at=None):
+        """``q̇ = J⁻¹ V`` for a desired twist; see :func:`symkin.inverse.joint_rates`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().joint_rates([0, 1], at={"theta_1": 0, "theta_2": 1.2}).shape
+        (2,)
+        """
+        from .inverse import joint_rates
+
+        return joint_rates(self, twist, frame, task, at)
+
+    def inverse_velocity(self, frame: int = 0, point=None, task=None, backend: str = "c-or-numpy", params=None):
+        """Numeric pseudo-inverse, damped least squares, null space, manipulability; see :class:`symkin.inverse.InverseVelocity`.
+
+        Examples
+        --------
+        >>> from symkin.robots import panda
+        >>> panda(numeric=True).inverse_velocity(backend="numpy").dof
+        7
+        """
+        from .inverse import InverseVelocity
+
+        return InverseVelocity(self, frame, point, task, backend, params)
+
     def analytical_jacobian(self, euler: str = "ZYX", frame: int = 0, intrinsic: bool = True, angles=None):
         """Analytical Jacobian of the pose of {N} relative to ``frame``; see :func:`symkin.analytical.analytical_jacobian`."""
         from .analytical import analytical_jacobian

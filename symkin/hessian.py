@@ -16,15 +16,17 @@ z_i × S_i; W_i × z_i]`` (rotary ``i``) with ``W_i = Σ_{j ≤ i} z_j q̇_j`` t
 angular velocity of the link after joint ``i`` and ``S_i = Σ_{j > i}
 J_{v,j} q̇_j`` the velocity that the later joints give the point:
 ``O(n)`` cross products. ``J̇ q̇`` is the acceleration of the point with
-``q̈ = 0`` (the velocity-product term), taken from the outward
-acceleration propagation (:mod:`symkin.acceleration`), so
-``V̇ = J q̈ + J̇ q̇``.
+``q̈ = 0`` (the velocity-product term), so ``V̇ = J q̈ + J̇ q̇`` -- the
+identity the outward acceleration propagation (:mod:`symkin.acceleration`)
+checks.
 
 In another frame {k} the Jacobian is ``{}^{k}J = \mathrm{diag}(R^T, R^T)
 {}^{0}J`` with ``R = {}^{0}_{k}R(q)``, and ``J̇`` here is the time
-derivative of that matrix: ``{}^{k}J̇ = \mathrm{diag}(R^T, R^T)({}^{0}J̇ -
-\mathrm{diag}([ω_k], [ω_k]) {}^{0}J)``, ``ω_k`` the angular velocity of frame
-{k} in {0}; likewise for the Hessian.
+derivative of that matrix: ``{}^{k}J̇ = \mathrm{diag}(R^T, R^T){}^{0}J̇ -
+\mathrm{diag}([ω_k], [ω_k]) {}^{k}J``, ``ω_k`` the angular velocity of frame
+{k} in its own axes. Cross products turn with the axes, so both terms are
+formed from the columns of the compact ``{}^{k}J`` itself (never by rotating
+a base-frame ``J̇``); likewise for the Hessian.
 
 References
 ----------
@@ -51,8 +53,6 @@ import sympy as sp
 
 from .jacobians import ROW_NAMES, task_rows
 from .result import ArrayResult, MatrixResult
-from .rotation import as_vector3
-from .simplification import matmul
 from .simplification import simplify as _simplify
 
 __all__ = ["JacobianDot", "JacobianDotRates", "Hessian", "hessian", "jacobian_dot", "jacobian_dot_rates"]
@@ -173,21 +173,38 @@ def _zero():
     return sp.zeros(3, 1)
 
 
-def _base(chain, point, link):
-    """``(J_0, Jv columns, axes)`` of the point's Jacobian in {0} (closed form)."""
-    J0 = chain.jacobian(frame=0, point=point, link=link, form="closed")
+def _base(chain, k, point, link):
+    """``(J_k, kinds, Jv columns, axes)`` of the point's Jacobian described in {k} (closed form)."""
+    Jk = chain.jacobian(frame=k, point=point, link=link, form="closed")
     kinds = _kinds(chain)
-    n = J0.cols
-    Jv = [sp.Matrix(J0[:3, i]) for i in range(n)]
-    z = None if kinds is None else [sp.Matrix(J0[3:, i]) if kinds[i] == "R" else Jv[i] for i in range(n)]
-    return J0, kinds, Jv, z
+    n = Jk.cols
+    Jv = [sp.Matrix(Jk[:3, i]) for i in range(n)]
+    z = None if kinds is None else [sp.Matrix(Jk[3:, i]) if kinds[i] == "R" else Jv[i] for i in range(n)]
+    return Jk, kinds, Jv, z
 
 
-def _hessian0(chain, J0, kinds, Jv, z):
-    """``[∂J_0/∂q_j for j]`` (6 × n each), from cross products of the columns."""
-    n = J0.cols
+def _moves(chain, k, kinds):
+    """Per column: does the joint turn frame {k} (a rotary joint at or before it)?"""
+    return [kinds[j] == "R" and 0 < chain.joint_frame(q) <= k for j, q in enumerate(chain.coordinates)]
+
+
+def _correct(M, Jk, w):
+    """``M - diag([w], [w]) J_k``: the turning of frame {k}'s own axes."""
+    Om = _skew(w)
+    return sp.Matrix.vstack(M[:3, :] - Om * Jk[:3, :], M[3:, :] - Om * Jk[3:, :])
+
+
+def _hessian_k(chain, k, Jk, kinds, Jv, z):
+    """``[∂({}^{k}J)/∂q_j for j]`` (6 × n each), from cross products of the columns of ``{}^{k}J``.
+
+    Cross products turn with the axes, so the structure of the module
+    docstring holds in any frame's components; a joint that turns {k}
+    itself adds ``-diag([z_j], [z_j]) {}^{k}J``.
+    """
+    n = Jk.cols
     if kinds is None:  # mimic joints: one coordinate turns two axes, differentiate the closed form
-        return [J0.matrix.diff(q) for q in chain.coordinates]
+        return [Jk.matrix.diff(q) for q in chain.coordinates]
+    moves = _moves(chain, k, kinds)
     H = []
     for j in range(n):
         cols = []
@@ -201,16 +218,18 @@ def _hessian0(chain, J0, kinds, Jv, z):
             elif j < i and kinds[j] == "R":
                 dv = z[j].cross(z[i])
             cols.append(sp.Matrix.vstack(dv, dw))
-        H.append(sp.Matrix.hstack(*cols))
+        Hj = sp.Matrix.hstack(*cols)
+        H.append(_correct(Hj, Jk.matrix, z[j]) if moves[j] else Hj)
     return H
 
 
-def _jdot0(chain, J0, kinds, Jv, z):
-    """``J̇`` in {0}: ``J̇_i = [W_i × J_{v,i} + z_i × S_i; W_i × z_i]`` (rotary), ``[W_i × z_i; 0]`` (prismatic)."""
-    n = J0.cols
+def _jdot_k(chain, k, Jk, kinds, Jv, z):
+    """``{}^{k}J̇``: ``J̇_i = [W_i × J_{v,i} + z_i × S_i; W_i × z_i]`` (rotary), ``[W_i × z_i; 0]`` (prismatic),
+    in {k}'s components, less ``diag([ω_k], [ω_k]) {}^{k}J`` for the turning of {k} itself."""
+    n = Jk.cols
     qd = [q.rate for q in chain.coordinates]
     if kinds is None:
-        return sp.Matrix(J0.matrix.applyfunc(lambda e: sum(e.diff(q) * r for q, r in zip(chain.coordinates, qd))))
+        return sp.Matrix(Jk.matrix.applyfunc(lambda e: sum(e.diff(q) * r for q, r in zip(chain.coordinates, qd))))
     W, Ws = _zero(), []
     for i in range(n):
         if kinds[i] == "R":
@@ -226,28 +245,16 @@ def _jdot0(chain, J0, kinds, Jv, z):
             cols.append(sp.Matrix.vstack(Ws[i].cross(Jv[i]) + z[i].cross(Ss[i]), Ws[i].cross(z[i])))
         else:
             cols.append(sp.Matrix.vstack(Ws[i].cross(z[i]), _zero()))
-    return sp.Matrix.hstack(*cols)
+    M = sp.Matrix.hstack(*cols) if cols else sp.zeros(6, 0)
+    moves = _moves(chain, k, kinds)
+    if any(moves):
+        omega = sum((z[j] * qd[j] for j in range(n) if moves[j]), _zero())
+        M = _correct(M, Jk.matrix, omega)
+    return M
 
 
 def _skew(w):
     return sp.Matrix([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
-
-
-def _frame_omega(chain, k):
-    """``ω_k``: the angular velocity of frame {k} relative to {0}, in {0}'s axes."""
-    vel = chain.link_velocities(form="closed")[k]
-    return sp.Matrix(matmul(chain.rotation(k), vel.omega.matrix))
-
-
-def _to_frame(chain, k, M0, J0=None, omega=None):
-    """``diag(Rᵀ, Rᵀ) (M0 - diag([ω], [ω]) J0)``: a derivative of ``{}^{k}J`` from the {0} quantities."""
-    if not k:
-        return M0
-    Rt = sp.Matrix(chain.rotation(k)).T
-    if J0 is not None:
-        Om = _skew(omega)
-        M0 = sp.Matrix.vstack(M0[:3, :] - Om * J0[:3, :], M0[3:, :] - Om * J0[3:, :])
-    return sp.Matrix.vstack(matmul(Rt, M0[:3, :]), matmul(Rt, M0[3:, :]))
 
 
 def _rows(names, M):
@@ -286,22 +293,8 @@ def hessian(chain, frame: int = 0, point=None, link: int | None = None, task=Non
     0
     """
     k, N, names = _prepare(chain, frame, point, link, task)
-    J0, kinds, Jv, z = _base(chain, point, link)
-    H0 = _hessian0(chain, J0, kinds, Jv, z)
-    out = []
-    for j, q in enumerate(chain.coordinates):
-        if k:
-            Rt = sp.Matrix(chain.rotation(k)).T
-            Hj = H0[j]
-            moves = kinds is not None and kinds[j] == "R" and chain.joint_frame(q) <= k
-            if kinds is None:  # d(R^T J0)/dq_j by the product rule, R^T differentiated as it is
-                dRt = sp.Matrix(chain.rotation(k)).T.diff(q)
-                Hj = sp.Matrix.vstack(matmul(Rt, Hj[:3, :]) + dRt * J0[:3, :], matmul(Rt, Hj[3:, :]) + dRt * J0[3:, :])
-            else:
-                Hj = _to_frame(chain, k, Hj, J0.matrix if moves else None, z[j] if moves else None)
-        else:
-            Hj = H0[j]
-        out.append(_simplify(sp.ImmutableMatrix(_rows(names, sp.Matrix(Hj))), group=None))
+    J0, kinds, Jv, z = _base(chain, k, point, link)
+    out = [_simplify(sp.ImmutableMatrix(_rows(names, Hj)), group=None) for Hj in _hessian_k(chain, k, J0, kinds, Jv, z)]
     arr = sp.ImmutableDenseNDimArray([M.tolist() for M in out], (len(out), len(names), J0.cols)) if out \
         else sp.ImmutableDenseNDimArray([], (0, len(names), 0))
     return Hessian._result(arr, coordinates=chain.coordinates, frame=k, link=N, point=J0.point, chain=chain,
@@ -332,19 +325,22 @@ def jacobian_dot(chain, frame: int = 0, point=None, link: int | None = None, tas
     Matrix([[0, 0]])
     """
     k, N, names = _prepare(chain, frame, point, link, task)
-    J0, kinds, Jv, z = _base(chain, point, link)
-    Jd0 = _jdot0(chain, J0, kinds, Jv, z)
-    M = _to_frame(chain, k, Jd0, J0.matrix, _frame_omega(chain, k) if k else None)
+    J0, kinds, Jv, z = _base(chain, k, point, link)
+    M = _jdot_k(chain, k, J0, kinds, Jv, z)
     M = _simplify(sp.ImmutableMatrix(_rows(names, sp.Matrix(M))), group="terms")
     return JacobianDot._result(M, coordinates=chain.coordinates, frame=k, link=N, point=J0.point, chain=chain,
                                row_names=names)
 
 
 def jacobian_dot_rates(chain, frame: int = 0, point=None, link: int | None = None, task=None) -> JacobianDotRates:
-    r"""``J̇ q̇``: the acceleration of the point with ``q̈ = 0``, from the outward acceleration propagation.
+    r"""``J̇ q̇``: the acceleration of the point with ``q̈ = 0`` (the velocity-product term).
 
-    ``[V̇; ω̇] = J q̈ + J̇ q̇`` in {0}. In frame {k} this is ``{}^{k}J̇ q̇`` of
-    :func:`jacobian_dot` (the derivative of the matrix ``{}^{k}J``).
+    ``[V̇; ω̇] = J q̈ + J̇ q̇`` in {0} (tested against the outward acceleration
+    propagation, :mod:`symkin.acceleration`, and against Pinocchio). The
+    product is formed from :func:`jacobian_dot`'s columns, which is faster
+    than rotating the propagated accelerations of a 7-axis arm into {0}
+    (0.6 s against 23 s for the Panda). In frame {k} this is ``{}^{k}J̇ q̇``
+    (the derivative of the matrix ``{}^{k}J``).
 
     References
     ----------
@@ -358,21 +354,9 @@ def jacobian_dot_rates(chain, frame: int = 0, point=None, link: int | None = Non
     0
     """
     k, N, names = _prepare(chain, frame, point, link, task)
-    acc = chain.link_accelerations()[N]
-    zero_acc = {q.rate.rate: 0 for q in chain.coordinates}
-    RN = sp.Matrix(chain.rotation(N))
-    a = matmul(RN, acc.v_dot.matrix.xreplace(zero_acc))
-    wd = matmul(RN, acc.omega_dot.matrix.xreplace(zero_acc))
-    p = sp.zeros(3, 1) if point is None else sp.Matrix(as_vector3(point, "point"))
-    if point is not None:
-        w = _frame_omega(chain, N)
-        r = matmul(RN, p)
-        a = sp.Matrix(a) + sp.Matrix(wd).cross(r) + w.cross(w.cross(r))
-    M0 = sp.Matrix.vstack(sp.Matrix(a), sp.Matrix(wd))
-    if k:
-        J0 = chain.jacobian(frame=0, point=point, link=link, form="closed")
-        twist = J0.matrix * sp.Matrix([q.rate for q in chain.coordinates])
-        M0 = _to_frame(chain, k, M0, twist, _frame_omega(chain, k))
+    Jd = chain.jacobian_dot(frame, point, link, form="closed")
+    M0 = Jd.matrix * sp.Matrix([q.rate for q in chain.coordinates])
+    p = Jd.point
     M = _simplify(sp.ImmutableMatrix(_rows(names, sp.Matrix(M0))), group="terms")
     return JacobianDotRates._result(M, coordinates=chain.coordinates, frame=k, link=N, point=sp.ImmutableMatrix(p),
                                     chain=chain, row_names=names)

@@ -73,7 +73,7 @@ def _jdot(chain, progress, max_ops):
     w, kinds, Jv, z = _named_columns(chain, progress, max_ops)
     b, n = w.b, len(kinds)
     qd = [q.rate for q in chain.coordinates]
-    W, Ws, frames = [0, 0, 0], [], []
+    W, Ws = [0, 0, 0], []
     for i in range(n):
         if kinds[i] == "R":
             W = [b.name(sp.expand(W[k] + z[i][k] * qd[i]), f"omega_{i + 1}_{'xyz'[k]}") for k in range(3)]

@@ -1,0 +1,402 @@
+r"""Inverse velocity kinematics: the joint rates that give a desired twist.
+
+Two routes, as a hand derivation or a controller would take them:
+
+* **Closed form** (:func:`inverse_jacobian`, :func:`joint_rates`) for a
+  square Jacobian: ``J^{-1} = adj(J) / det(J)``, formed in the frame where
+  ``J`` is most compact (the PUMA 560's frame 3, where the wrist-centre
+  Jacobian is block-triangular; the UR5's frame 4; the planar arms' base)
+  and simplified entry by entry. The result carries the singular set under
+  which it fails, and evaluating it at a configuration where a singular
+  condition holds raises :class:`SingularConfigurationError` naming it.
+* **Numbers** (:class:`InverseVelocity`) for any arm, redundant ones
+  included (the Panda, the iiwa): the pseudo-inverse ``J^+``, damped least
+  squares ``q̇ = J^T (J J^T + λ^2 I)^{-1} V``, the null-space projector
+  ``I - J^+ J`` and the manipulability ``\sqrt{\det(J J^T)}`` with its
+  gradient from the kinematic Hessian. Batch-first like every symkin
+  function: ``q`` of shape ``(..., n)`` gives ``(..., n, m)``. The Jacobian
+  (and Hessian) are compiled functions (numpy or C backend); the small
+  linear algebra per configuration is numpy's batched LAPACK.
+
+References
+----------
+Ghosal, lecture 19 (the Jacobian maps joint rates to the twist, eq. 18; it
+is singular where ``det J = 0``); Y. Nakamura, *Advanced Robotics:
+Redundancy and Optimization* (damped least squares, null-space motion);
+T. Yoshikawa, "Manipulability of robotic mechanisms", IJRR 1985.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from symkin import robots
+>>> arm = robots.planar_2r()
+>>> Jinv = arm.inverse_jacobian()
+>>> Jinv.shape, Jinv.row_names
+((2, 2), ('v_x', 'v_y'))
+>>> Jinv[0, 0]
+cos(theta_1 + theta_2)/(l_1*sin(theta_2))
+>>> print(Jinv.singular)
+det J of the rows v_x, v_y
+  sin(theta_2) = 0  (theta_2 = 0, pi)
+  dropped (never zero): l_1, l_2
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import sympy as sp
+
+from .errors import ShapeError, SymkinError
+from .result import MatrixResult
+from .simplification import count_ops_cse
+from .simplification import simplify as _simplify
+
+__all__ = ["SingularConfigurationError", "InverseJacobian", "JointRates", "InverseVelocity", "inverse_jacobian",
+           "joint_rates", "MAX_INVERSE_OPS", "DAMPING"]
+
+#: The closed-form inverse is refused past this many operations (after CSE) of its adjugate: use numbers.
+MAX_INVERSE_OPS = 5_000
+#: Default damping λ of :meth:`InverseVelocity.dls` (in the twist's units: m/s and rad/s mixed, so
+#: metres for an arm of about a metre). It bounds ``|q̇| ≤ |V| / (2λ)`` at a singularity and changes the
+#: solution by a relative ``(λ/σ)²`` where the smallest singular value ``σ`` of J is well above λ.
+DAMPING = 0.01
+
+
+class SingularConfigurationError(SymkinError, ValueError):
+    """The configuration lies on the singular set: the inverse does not exist there."""
+
+
+class InverseJacobian(MatrixResult):
+    r"""``J^{-1}`` in closed form: a SymPy matrix (n × m), with the singular set under which it fails.
+
+    Attributes
+    ----------
+    coordinates : tuple
+        The joint variables (one per row).
+    frame : int
+        The frame the twist is described in (the columns' frame).
+    row_names : tuple of str
+        The twist rows the columns multiply (``v_x`` … ``omega_z``).
+    singular : SingularSet
+        Where ``det J = 0``: there the inverse does not exist.
+    chain : SerialChain
+    """
+
+    _meta = ("coordinates", "frame", "row_names", "singular", "chain")
+
+    def _lambdify_args(self):
+        return (self.coordinates,)
+
+    def _default_params(self):
+        return None if self.chain is None else self.chain.parameters
+
+    def _latex_label(self) -> str:
+        from .printing import quantity
+
+        return quantity("J", ref=self.chain.frame_label(self.frame) if self.frame else 0) + "^{-1}"
+
+    def at(self, values: Mapping) -> sp.ImmutableMatrix:
+        """The inverse at a configuration (parameters default to the chain's values).
+
+        Raises
+        ------
+        SingularConfigurationError
+            If a singular condition holds there, naming it.
+        """
+        vals = _values(self.chain, values)
+        _check_regular(self.singular, vals)
+        return self.matrix.xreplace({k: sp.sympify(v) for k, v in vals.items()})
+
+
+class JointRates(MatrixResult):
+    r"""``q̇ = J^{-1} V`` in closed form (n × 1), with the singular set under which it fails."""
+
+    _meta = ("coordinates", "frame", "singular", "chain", "twist")
+
+    def _lambdify_args(self):
+        syms = sorted(sp.ImmutableMatrix(self.twist).free_symbols, key=sp.default_sort_key)
+        return (self.coordinates,) + ((tuple(syms),) if syms else ())
+
+    def _default_params(self):
+        return None if self.chain is None else self.chain.parameters
+
+    def _latex_label(self) -> str:
+        return r"\dot{q}"
+
+
+def _values(chain, values):
+    if not isinstance(values, Mapping):
+        raise TypeError("values must be a mapping {coordinate or name: number}")
+    by_name = {str(s): s for s in tuple(chain.coordinates) + tuple(chain.parameters)}
+    out = {s: v for s, v in chain.parameters.items()}
+    for k, v in values.items():
+        key = by_name.get(k) if isinstance(k, str) else k
+        if key is None:
+            raise ValueError(f"{k!r} is not a joint variable or parameter of {chain.name}")
+        out[key] = v
+    missing = [q for q in chain.coordinates if q not in out]
+    if missing:
+        raise ValueError(f"no value for {', '.join(map(str, missing))}")
+    return out
+
+
+def _check_regular(singular, vals):
+    for cond in singular.conditions:
+        if cond.holds(vals):
+            raise SingularConfigurationError(f"the configuration is singular: {cond} holds there, so J has no "
+                                             "inverse; use InverseVelocity.dls (damped least squares) near it")
+    for fam in singular.families:
+        if fam.holds(vals):
+            raise SingularConfigurationError(f"the configuration is singular: {fam} holds there")
+
+
+def _compact_frame(chain, task):
+    from .jacobians import compact_jacobian
+
+    if task is None and chain.dof == 6:
+        return compact_jacobian(chain).frame
+    return 0
+
+
+def inverse_jacobian(chain, frame: int | None = None, task=None) -> InverseJacobian:
+    r"""The closed-form inverse of a square Jacobian, ``adj(J) / det(J)``, with its singular set.
+
+    Parameters
+    ----------
+    chain : SerialChain
+    frame : int, optional
+        The frame the twist is described in. Default: the frame where ``J``
+        (and so its inverse) is most compact (:func:`symkin.jacobians.compact_jacobian`
+        for six rows; the base otherwise). Another frame ``k`` multiplies
+        that inverse by ``diag({}^{c}_{k}R, {}^{c}_{k}R)``.
+    task : str or sequence of str, optional
+        The twist rows (as :meth:`SerialChain.jacobian`); default the
+        Jacobian's task rows (``v_x, v_y, ω_z`` for a planar 3R).
+
+    Raises
+    ------
+    ValueError
+        If the task rows are not square (a redundant arm: use
+        :class:`InverseVelocity`), or the inverse is not compact (past
+        :data:`MAX_INVERSE_OPS`).
+
+    References
+    ----------
+    Ghosal, lecture 19, eq. 18 (J maps rates to velocities) and its singular set.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> Jinv = robots.puma560().inverse_jacobian()
+    >>> Jinv.frame, Jinv.shape
+    (3, (6, 6))
+    >>> print(Jinv.singular.conditions[-1])
+    sin(theta_5) = 0  (theta_5 = 0, pi)
+    """
+    c = _compact_frame(chain, task) if frame is None or task is None else frame
+    Jc = chain.jacobian(frame=c, task=task, form="closed")
+    names = Jc.task if task is None else Jc.row_names
+    A = Jc.rows_of(names)
+    if A.rows != A.cols:
+        raise ValueError(f"{chain.name}: the task rows ({', '.join(names)}) give a {A.rows} x {A.cols} Jacobian, "
+                         "not square; for a redundant or deficient arm use chain.inverse_velocity() "
+                         "(pseudo-inverse, damped least squares, null space)")
+    det = Jc.det(task=names)
+    adj = A.adjugate(method="berkowitz")
+    adj = _simplify(adj, group=None)
+    ops = count_ops_cse(adj)
+    if ops > MAX_INVERSE_OPS:
+        raise ValueError(f"{chain.name}: the closed-form inverse is not compact ({ops} operations after CSE, "
+                         f"past MAX_INVERSE_OPS={MAX_INVERSE_OPS}); use chain.inverse_velocity() for numbers")
+    inv = sp.ImmutableMatrix(adj.rows, adj.cols, [sp.factor_terms(e / det) if e != 0 else 0 for e in adj])
+    k = c if frame is None else chain._check_index(frame)
+    if k != c:
+        if names != tuple(("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z")):
+            raise ValueError("another frame for the inverse needs all six rows (task=None)")
+        R = sp.Matrix(chain.rotation(k, c))
+        inv = sp.ImmutableMatrix(_simplify(inv * sp.diag(R, R), group=None))
+    return InverseJacobian._result(inv, coordinates=chain.coordinates, frame=k, row_names=names,
+                                   singular=Jc.singularities(task=names), chain=chain)
+
+
+def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping | None = None):
+    r"""``q̇ = J^{-1} V`` for a desired twist ``V`` (symbols or numbers).
+
+    Parameters
+    ----------
+    twist : sequence or Matrix
+        The task rows' values (``[V; ω]`` for six rows), described in
+        ``frame`` (see :func:`inverse_jacobian`).
+    at : mapping, optional
+        A configuration (coordinates, optionally parameters): the rates
+        there, as a float array. A closed-form inverse refuses a singular
+        configuration; without one (not square, not compact) the rates come
+        from a numeric solve.
+
+    Returns
+    -------
+    JointRates or numpy.ndarray
+
+    Raises
+    ------
+    ShapeError
+        If ``twist`` does not have one value per task row.
+    SingularConfigurationError
+        At a configuration where a singular condition holds (named).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> arm = robots.planar_2r()
+    >>> arm.joint_rates([0, 1], at={"theta_1": 0, "theta_2": 1.2}).round(6).tolist()
+    [1.0, -1.0]
+    >>> arm.joint_rates([0, 1], at={"theta_1": 0, "theta_2": 0})
+    Traceback (most recent call last):
+    ...
+    symkin.inverse.SingularConfigurationError: the configuration is singular: sin(theta_2) = 0  (theta_2 = 0, pi) holds there, so J has no inverse; use InverseVelocity.dls (damped least squares) near it
+    """
+    try:
+        inv = inverse_jacobian(chain, frame, task)
+    except ValueError:
+        if at is None:
+            raise
+        inv = None
+    if inv is not None:
+        V = _twist(twist, len(inv.row_names))
+        if at is None:
+            q = _simplify(inv.matrix * V, group=None)
+            return JointRates._result(q, coordinates=chain.coordinates, frame=inv.frame, singular=inv.singular,
+                                      chain=chain, twist=sp.ImmutableMatrix(V))
+        return np.array(inv.at(at) * V, dtype=float).reshape(-1)
+    J = chain.jacobian(frame=0 if frame is None else frame, task=task)
+    vals = _values(chain, at)
+    A = np.array(J.matrix.xreplace({k: sp.sympify(v) for k, v in vals.items()}), dtype=float)
+    V = np.asarray(_twist(twist, A.shape[0]), dtype=float).reshape(-1)
+    return np.linalg.lstsq(A, V, rcond=None)[0]
+
+
+def _twist(twist, m):
+    try:
+        V = sp.Matrix(twist)
+    except (TypeError, ValueError, sp.SympifyError):
+        raise ShapeError(f"twist must be a vector of {m} values, got {twist!r}") from None
+    if V.shape not in ((m, 1), (1, m)):
+        raise ShapeError(f"twist must have {m} values (one per task row), got shape {V.shape}")
+    return V.reshape(m, 1)
+
+
+# ---------------------------------------------------------------------------
+# Numbers: pseudo-inverse, damped least squares, null space, manipulability
+# ---------------------------------------------------------------------------
+
+class InverseVelocity:
+    r"""Numeric inverse velocity kinematics of a chain: batch-first functions of ``q``.
+
+    Parameters
+    ----------
+    chain : SerialChain
+    frame, point, task
+        The Jacobian, as :meth:`SerialChain.jacobian` (its program form for
+        long chains).
+    backend : str
+        For the Jacobian and Hessian functions (``"numpy"``, ``"c"``,
+        ``"c-or-numpy"``).
+    params : mapping, optional
+        Parameter values (default the chain's).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from symkin import robots
+    >>> iv = robots.panda(numeric=True).inverse_velocity(backend="numpy")
+    >>> q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8])
+    >>> J = iv.jacobian(q)
+    >>> bool(np.allclose(J @ iv.pinv(q) @ J, J))              # J J⁺ J = J
+    True
+    >>> bool(np.allclose(J @ iv.null_projector(q), 0))        # self-motion leaves the tip still
+    True
+    """
+
+    def __init__(self, chain, frame: int = 0, point=None, task=None, backend: str = "c-or-numpy", params=None):
+        self.chain = chain
+        plain = point is None and task is None
+        form = "auto" if plain else "closed"
+        self._args = dict(frame=frame, point=point, task=task, form=form)
+        J = chain.jacobian(**self._args)
+        self._params = chain.parameters if params is None else params
+        self.backend = backend
+        self._J = J.lambdify(backend=backend, params=self._params)
+        self.rows, self.dof = J.shape
+        self._H = None
+
+    def _q(self, q):
+        q = np.asarray(q, dtype=float)
+        if q.shape[-1:] != (self.dof,):
+            raise ShapeError(f"q must end in {self.dof} joint values, got shape {q.shape}")
+        return q
+
+    def _v(self, twist, q):
+        V = np.asarray(twist, dtype=float)
+        if V.shape[-1:] != (self.rows,):
+            raise ShapeError(f"twist must end in {self.rows} values (one per row of J), got shape {V.shape}")
+        return V
+
+    def jacobian(self, q):
+        """``J(q)``, shape ``(..., m, n)``."""
+        return self._J(self._q(q))
+
+    def pinv(self, q, rcond: float = 1e-12):
+        """The Moore–Penrose pseudo-inverse ``J^+`` (SVD), shape ``(..., n, m)``."""
+        return np.linalg.pinv(self.jacobian(q), rcond=rcond)
+
+    def joint_rates(self, q, twist):
+        """``q̇ = J^+ V``: the least-norm rates for the twist (least squares where it cannot be met)."""
+        q = self._q(q)
+        V = self._v(twist, q)
+        return np.einsum("...ij,...j->...i", self.pinv(q), V)
+
+    def dls(self, q, twist, damping: float = DAMPING):
+        r"""Damped least squares ``q̇ = J^T (J J^T + λ^2 I)^{-1} V`` (:data:`DAMPING` by default).
+
+        Raises
+        ------
+        ValueError
+            For ``damping ≤ 0`` (0 is :meth:`joint_rates`).
+        """
+        if not (isinstance(damping, (int, float)) and np.isfinite(damping) and damping > 0):
+            raise ValueError(f"damping must be a number > 0, got {damping!r} (0 is joint_rates, the pseudo-inverse)")
+        q = self._q(q)
+        V = self._v(twist, q)
+        J = self.jacobian(q)
+        A = J @ np.swapaxes(J, -1, -2) + damping**2 * np.eye(self.rows)
+        y = np.linalg.solve(A, V[..., None])[..., 0]
+        return np.einsum("...ji,...j->...i", J, y)
+
+    def null_projector(self, q):
+        """``I - J^+ J`` (``(..., n, n)``): rates it maps leave the twist zero (self-motion)."""
+        q = self._q(q)
+        J = self.jacobian(q)
+        return np.eye(self.dof) - np.linalg.pinv(J, rcond=1e-12) @ J
+
+    def manipulability(self, q):
+        r"""Yoshikawa's ``\sqrt{\det(J J^T)}``, shape ``(...)``."""
+        J = self.jacobian(q)
+        return np.sqrt(np.abs(np.linalg.det(J @ np.swapaxes(J, -1, -2))))
+
+    def manipulability_gradient(self, q):
+        r"""``∂m/∂q_j = m · tr((J J^T)^{-1} J H_j^T)`` from the kinematic Hessian, shape ``(..., n)``."""
+        q = self._q(q)
+        if self._H is None:
+            self._H = self.chain.hessian(**self._args).lambdify(backend=self.backend, params=self._params)
+        J, H = self.jacobian(q), self._H(q)
+        if H.shape[-2:] != (self.rows, self.dof):       # a program Hessian has all six rows
+            H = H.reshape(H.shape[:-3] + (self.dof, self.rows, self.dof))
+        A = J @ np.swapaxes(J, -1, -2)
+        m = np.sqrt(np.abs(np.linalg.det(A)))
+        X = np.linalg.solve(A, J)                       # (J Jᵀ)⁻¹ J, (..., m, n)
+        return m[..., None] * np.einsum("...ri,...jri->...j", X, H)
+
+    def __repr__(self):
+        return f"<InverseVelocity of {self.chain.name}: J {self.rows}x{self.dof}, backend={self.backend}>"
