@@ -46,6 +46,7 @@ TIERS = {
     "test_errors_foundation.py": "symbolic",
     "test_errors_plain_symbols.py": "symbolic",
     "test_grammar_property.py": "symbolic",
+    "test_inverse.py": "numeric",
     "test_jacobian_numeric.py": "numeric",
     "test_jacobian_pinocchio.py": "peer",
     "test_jacobian_symbolic.py": "symbolic",
@@ -111,6 +112,8 @@ SLOW_TESTS = (
     "tests/test_acceleration.py::*[[]panda]",
     "tests/test_acceleration.py::test_programs_equal_the_closed_forms*",
     "tests/test_acceleration.py::test_twenty_axis*",
+    # Closed-form inverses of 6-axis arms in two frames (seconds each).
+    "tests/test_inverse.py::test_closed_form_rates_reproduce_the_twist*",
     # Closed forms of 9- and 10-axis chains (seconds each), for their operation counts.
     "tests/test_program.py::test_program_is_never_larger_than_the_closed_form_from_nine_axes*",
     # The gcc export check of the C backend.
