@@ -193,6 +193,7 @@ class NumericFunction:
         self.shape = tuple(shape)
         self.n_inputs = len(flat)
         self._one_seq = len(spec) == 1 and spec[0][1] is not None
+        self._vec_lengths = tuple(k for _, k in spec) if len(spec) > 1 and all(k for _, k in spec) else None
         self._last = (len(flat),)
         self.n_outputs = len(entries)
         self.entries = tuple(entries)
@@ -281,7 +282,14 @@ class NumericFunction:
 
     def __call__(self, *values, out=None):
         x = values[0] if len(values) == 1 else None
-        if x.__class__ is np.ndarray and x.shape == self._last and x.dtype is _F64 and self._one_seq:
+        one = self._one_seq
+        if x is None and self._vec_lengths is not None and len(values) == len(self._vec_lengths):
+            # several vector arguments (q, q_dot) as float64 arrays of one batch shape: one concatenation
+            S0 = getattr(values[0], "shape", None)
+            if S0 is not None and all(v.__class__ is np.ndarray and v.dtype is _F64 and v.shape[:-1] == S0[:-1]
+                                      and v.shape[-1:] == (k,) for v, k in zip(values, self._vec_lengths)):
+                x, one = np.concatenate(values, axis=-1), True
+        if x.__class__ is np.ndarray and x.shape == self._last and x.dtype is _F64 and one:
             # leanest path: one configuration as a float64 vector
             if self.backend == "c":
                 if out is None:
@@ -295,7 +303,7 @@ class NumericFunction:
                 return out
             if out is None:
                 return self._single(x).reshape(self.shape)
-        if (x.__class__ is np.ndarray and x.dtype == np.float64 and self._one_seq
+        if (x.__class__ is np.ndarray and x.dtype == np.float64 and one
                 and x.shape[-1:] == self._last and x.flags.c_contiguous):
             S = x.shape[:-1]  # fast path: one float64 array, already packed
         else:
