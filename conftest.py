@@ -112,6 +112,7 @@ SLOW_TESTS = (
     "tests/test_acceleration.py::*[[]panda]",
     "tests/test_acceleration.py::test_programs_equal_the_closed_forms*",
     "tests/test_acceleration.py::test_twenty_axis*",
+    "tests/test_acceleration.py::test_compiled_and_exported_like_every_result",
     # Closed-form inverses of 6-axis arms in two frames (seconds each).
     "tests/test_inverse.py::test_closed_form_rates_reproduce_the_twist*",
     # Closed forms of 9- and 10-axis chains (seconds each), for their operation counts.

@@ -285,9 +285,11 @@ class NumericFunction:
         one = self._one_seq
         if x is None and self._vec_lengths is not None and len(values) == len(self._vec_lengths):
             # several vector arguments (q, q_dot) as float64 arrays of one batch shape: one concatenation
-            S0 = getattr(values[0], "shape", None)
-            if S0 is not None and all(v.__class__ is np.ndarray and v.dtype is _F64 and v.shape[:-1] == S0[:-1]
-                                      and v.shape[-1:] == (k,) for v, k in zip(values, self._vec_lengths)):
+            for v, k in zip(values, self._vec_lengths):
+                if not (v.__class__ is np.ndarray and v.dtype is _F64 and v.shape[-1:] == (k,)
+                        and v.shape[:-1] == values[0].shape[:-1]):
+                    break
+            else:
                 x, one = np.concatenate(values, axis=-1), True
         if x.__class__ is np.ndarray and x.shape == self._last and x.dtype is _F64 and one:
             # leanest path: one configuration as a float64 vector

@@ -198,3 +198,28 @@ def test_bad_input_gets_clear_errors():
     # a fixed-only tail (tool frames) is fine: the tool frame's J̇ is that of its point
     tool = robots.planar_3r()
     assert tool.links[-1].kind == "fixed" and tool.jacobian_dot().shape == (6, 3)
+
+
+def test_compiled_and_exported_like_every_result(rng):
+    """J̇ q̇ and the Hessian through the C backend equal the numpy backend; both export as C and Python."""
+    from symkin.codegen import c_code, python_code
+
+    arm = robots.puma560(numeric=True)
+    Jdq, H = arm.jacobian_dot_rates(), arm.hessian()
+    Q, V = rng.uniform(-3, 3, (40, 6)), rng.normal(size=(40, 6))
+    np.testing.assert_allclose(Jdq.lambdify(backend="c")(Q, V), Jdq.lambdify()(Q, V), atol=1e-12)
+    np.testing.assert_allclose(Jdq.lambdify(backend="c")(Q[0], V[0]), Jdq.lambdify()(Q[0], V[0]), atol=1e-12)
+    hc, hn = H.lambdify(backend="c"), H.lambdify()
+    assert hc(Q).shape == (40, 6, 6, 6)
+    np.testing.assert_allclose(hc(Q), hn(Q), atol=1e-12)
+    src, header = c_code("puma_jdq", [arm.coordinates, arm.rates], Jdq, arm.parameters)
+    assert "puma_jdq_batch" in header and "sin(" in src
+    namespace = {}
+    exec(python_code("puma_jdq", [arm.coordinates, arm.rates], Jdq, arm.parameters), namespace)
+    np.testing.assert_allclose(np.array(namespace["puma_jdq"](list(Q[1]), list(V[1]))).ravel(),
+                               Jdq.lambdify()(Q[1], V[1]).ravel(), atol=1e-12)
+    # and a program: the 20-axis J̇ q̇ in C
+    ch = random_dh_chain(20, seed=2, numeric=True)
+    P = ch.jacobian_dot_rates()
+    q, qd = rng.uniform(-3, 3, 20), rng.normal(size=20)
+    np.testing.assert_allclose(P.lambdify(backend="c")(q, qd), P.lambdify()(q, qd), atol=1e-11)
