@@ -115,6 +115,15 @@ SLOW_TESTS = (
     "tests/test_acceleration.py::test_compiled_and_exported_like_every_result",
     # Closed-form inverses of 6-axis arms in two frames (seconds each).
     "tests/test_inverse.py::test_closed_form_rates_reproduce_the_twist*",
+    "tests/test_inverse.py::test_bad_input_gets_clear_errors",
+    "tests/test_inverse.py::test_symbolic_joint_rates_and_the_singular_error",
+    "tests/test_inverse.py::test_long_chain_gradient_uses_the_program_hessian",
+    "tests/test_inverse.py::test_damped_least_squares_is_bounded_at_a_singularity",
+    "tests/test_inverse.py::*[[]panda]",
+    "tests/test_program.py::test_last_link_velocity_is_the_jacobian_times_the_rates_at_20_axes",
+    "tests/test_program.py::test_operation_count_grows_linearly",
+    "tests/test_acceleration.py::*[[]ur5]",
+    "tests/test_acceleration.py::*[[]stanford]",
     # Closed forms of 9- and 10-axis chains (seconds each), for their operation counts.
     "tests/test_program.py::test_program_is_never_larger_than_the_closed_form_from_nine_axes*",
     # The gcc export check of the C backend.
