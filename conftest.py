@@ -29,6 +29,7 @@ TIERS = {
     "test_acceleration.py": "numeric",
     "test_acceleration_pinocchio.py": "peer",
     "test_analytical_pose.py": "numeric",
+    "test_backends.py": "numeric",
     "test_angular_numeric.py": "numeric",
     "test_angular_peers.py": "peer",
     "test_angular_symbolic.py": "symbolic",
@@ -64,6 +65,7 @@ TIERS = {
     "test_robot_inputs.py": "numeric",
     "test_robotfile.py": "symbolic",
     "test_simplification.py": "numeric",
+    "test_sweep.py": "numeric",
     "test_singular_pinocchio.py": "peer",
     "test_singular_sets.py": "numeric",
     "test_toml_hostile.py": "symbolic",
@@ -83,6 +85,8 @@ PEER_TESTS = (
 #: Whole files that are slow: every test in them runs pdflatex, a kernel, a
 #: compiler or a fresh interpreter.
 SLOW_FILES = {
+    "test_backends.py",      # imports JAX, PyTorch and CasADi; compiles CasADi's C
+    "test_sweep.py",         # a Dask cluster of worker processes
     "test_c_cache.py",       # builds C modules in fresh interpreters, 4 processes at a time
     "test_cli.py",           # `python -m symkin` in a subprocess, each test
     "test_cli_errors.py",    # the same
@@ -120,6 +124,7 @@ SLOW_TESTS = (
     "tests/test_inverse.py::test_long_chain_gradient_uses_the_program_hessian",
     "tests/test_inverse.py::test_damped_least_squares_is_bounded_at_a_singularity",
     "tests/test_inverse.py::*[[]panda]",
+    "tests/test_inverse.py::test_numeric_fallback_frames_and_damping_types",
     "tests/test_program.py::test_last_link_velocity_is_the_jacobian_times_the_rates_at_20_axes",
     "tests/test_program.py::test_operation_count_grows_linearly",
     "tests/test_acceleration.py::*[[]ur5]",

@@ -62,7 +62,7 @@ def symkin_route(name):
     Jdq = arm.jacobian_dot_rates()
     t2 = time.process_time()
     return {"Jd s": t1 - t0, "Jd ops": symkin.count_ops_cse(Jd.matrix),
-            "Jdq s": t2 - t1, "Jdq ops": symkin.count_ops_cse(Jdq.matrix)}
+            "Jdq s": t2 - t0, "Jdq ops": symkin.count_ops_cse(Jdq.matrix)}   # J̇ q̇ from scratch: J, J̇ included
 
 
 def _diff_t(J, coords):

@@ -62,9 +62,9 @@ NUMERIC_ALGORITHM_OPS = 60  # per general link; see the module docstring
 
 def program_route(n, seed):
     """Timed without tracemalloc (it slows SymPy several times over); the peak from a second, traced run."""
+    ch = random_dh_chain(n, seed)
     clear_cache()
     t0 = time.process_time()
-    ch = random_dh_chain(n, seed)
     P = ch.jacobian(form="program")
     t = time.process_time() - t0
     clear_cache()

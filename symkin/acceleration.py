@@ -142,7 +142,7 @@ class LinkAccelerations(Sequence):
             if e.described_in == j:
                 out.append(e)
                 continue
-            R = self._chain.rotation(e.frame, j)
+            R = self._chain.rotation(e.described_in, j)  # from the frame it is described in
             wd, a = matmul(R, e.omega_dot.matrix), matmul(R, e.v_dot.matrix)
             if sp.count_ops(list(e.omega_dot) + list(e.v_dot)) <= SIMPLIFY_OPS:
                 wd, a = _simplify(wd, group="rates"), _simplify(a, group="rates")
@@ -216,8 +216,8 @@ def link_accelerations(chain, simplify: Callable | None = _simplify, progress: C
     progress : callable, optional
         ``progress(i, n)`` after frame i of n.
     max_ops : int or None
-        Stop with a ``ValueError`` when one link's closed forms pass this
-        many operations; long chains want the program form
+        Stop with a ``ValueError`` when one link's closed forms (from the
+        fourth link on) pass this many operations; long chains want the program form
         (``chain.jacobian_dot_rates(form="program")``).
 
     Returns

@@ -15,10 +15,11 @@ columns -- no entry of ``J`` is ever differentiated:
 z_i × S_i; W_i × z_i]`` (rotary ``i``) with ``W_i = Σ_{j ≤ i} z_j q̇_j`` the
 angular velocity of the link after joint ``i`` and ``S_i = Σ_{j > i}
 J_{v,j} q̇_j`` the velocity that the later joints give the point:
-``O(n)`` cross products. ``J̇ q̇`` is the acceleration of the point with
-``q̈ = 0`` (the velocity-product term), so ``V̇ = J q̈ + J̇ q̇`` -- the
+``O(n)`` cross products. In {0}, ``J̇ q̇`` is the acceleration of the point
+with ``q̈ = 0`` (the velocity-product term), so ``V̇ = J q̈ + J̇ q̇`` -- the
 identity the outward acceleration propagation (:mod:`symkin.acceleration`)
-checks.
+checks. (In another frame it is the derivative of the components: it
+differs from the acceleration described there by ``ω_k × {}^{k}V``.)
 
 In another frame {k} the Jacobian is ``{}^{k}J = \mathrm{diag}(R^T, R^T)
 {}^{0}J`` with ``R = {}^{0}_{k}R(q)``, and ``J̇`` here is the time
@@ -98,7 +99,7 @@ class JacobianDot(MatrixResult):
 
 
 class JacobianDotRates(MatrixResult):
-    r"""``J̇ q̇``: the acceleration terms that are products of rates (``V̇ = J q̈ + J̇ q̇``).
+    r"""``J̇ q̇``: the terms of ``d/dt(J q̇)`` that are products of rates (in {0}: ``V̇ = J q̈ + J̇ q̇``).
 
     ``lambdify()`` takes ``(q, q_dot)``.
 
@@ -174,18 +175,30 @@ def _zero():
 
 
 def _base(chain, k, point, link):
-    """``(J_k, kinds, Jv columns, axes)`` of the point's Jacobian described in {k} (closed form)."""
+    """``(J_k, kinds, Jv columns, axes)`` of the point's Jacobian described in {k} (closed form).
+
+    The axes are those of every joint (from the last frame's Jacobian when
+    the point's link ends earlier: a joint beyond it still turns {k}).
+    """
     Jk = chain.jacobian(frame=k, point=point, link=link, form="closed")
     kinds = _kinds(chain)
     n = Jk.cols
     Jv = [sp.Matrix(Jk[:3, i]) for i in range(n)]
-    z = None if kinds is None else [sp.Matrix(Jk[3:, i]) if kinds[i] == "R" else Jv[i] for i in range(n)]
+    if kinds is None:
+        return Jk, kinds, Jv, None
+    full = Jk if Jk.link == chain.n_frames else chain.jacobian(frame=k, form="closed")
+    z = [sp.Matrix(full[3:, i]) if kinds[i] == "R" else sp.Matrix(full[:3, i]) for i in range(n)]
     return Jk, kinds, Jv, z
 
 
 def _moves(chain, k, kinds):
     """Per column: does the joint turn frame {k} (a rotary joint at or before it)?"""
     return [kinds[j] == "R" and 0 < chain.joint_frame(q) <= k for j, q in enumerate(chain.coordinates)]
+
+
+def _active(chain, Jk):
+    """Per column: is the joint at or before the point's link (else its column is zero)?"""
+    return [chain.joint_frame(q) <= Jk.link for q in chain.coordinates]
 
 
 def _correct(M, Jk, w):
@@ -205,12 +218,15 @@ def _hessian_k(chain, k, Jk, kinds, Jv, z):
     if kinds is None:  # mimic joints: one coordinate turns two axes, differentiate the closed form
         return [Jk.matrix.diff(q) for q in chain.coordinates]
     moves = _moves(chain, k, kinds)
+    active = _active(chain, Jk)
     H = []
     for j in range(n):
         cols = []
         for i in range(n):
             dv = dw = _zero()
-            if kinds[i] == "R":
+            if not active[i]:  # a joint beyond the point's link: its column is zero, and so its derivatives
+                pass
+            elif kinds[i] == "R":
                 if j <= i and kinds[j] == "R":
                     dv, dw = z[j].cross(Jv[i]), z[j].cross(z[i])
                 elif j > i:
@@ -235,13 +251,16 @@ def _jdot_k(chain, k, Jk, kinds, Jv, z):
         if kinds[i] == "R":
             W = W + z[i] * qd[i]
         Ws.append(W)
-    S, Ss = _zero(), [None] * n
+    S, Ss = _zero(), [None] * n  # (W sums the axes of every joint before i: all at or before the point's link)
     for i in range(n - 1, -1, -1):
         Ss[i] = S
         S = S + Jv[i] * qd[i]
     cols = []
+    active = _active(chain, Jk)
     for i in range(n):
-        if kinds[i] == "R":
+        if not active[i]:
+            cols.append(sp.zeros(6, 1))
+        elif kinds[i] == "R":
             cols.append(sp.Matrix.vstack(Ws[i].cross(Jv[i]) + z[i].cross(Ss[i]), Ws[i].cross(z[i])))
         else:
             cols.append(sp.Matrix.vstack(Ws[i].cross(z[i]), _zero()))

@@ -43,6 +43,7 @@ det J of the rows v_x, v_y
 
 from __future__ import annotations
 
+import numbers
 from collections.abc import Mapping
 
 import numpy as np
@@ -195,7 +196,11 @@ def inverse_jacobian(chain, frame: int | None = None, task=None) -> InverseJacob
     >>> print(Jinv.singular.conditions[-1])
     sin(theta_5) = 0  (theta_5 = 0, pi)
     """
-    c = _compact_frame(chain, task) if frame is None or task is None else frame
+    six = task is None and chain.dof == 6
+    if frame is None or six:
+        c = _compact_frame(chain, task)   # formed where compact, then turned into the asked frame
+    else:
+        c = chain._check_index(frame)     # formed directly in the asked frame
     Jc = chain.jacobian(frame=c, task=task, form="closed")
     names = Jc.task if task is None else Jc.row_names
     A = Jc.rows_of(names)
@@ -212,9 +217,7 @@ def inverse_jacobian(chain, frame: int | None = None, task=None) -> InverseJacob
                          f"past MAX_INVERSE_OPS={MAX_INVERSE_OPS}); use chain.inverse_velocity() for numbers")
     inv = sp.ImmutableMatrix(adj.rows, adj.cols, [sp.factor_terms(e / det) if e != 0 else 0 for e in adj])
     k = c if frame is None else chain._check_index(frame)
-    if k != c:
-        if names != tuple(("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z")):
-            raise ValueError("another frame for the inverse needs all six rows (task=None)")
+    if k != c:  # six rows: ^cV = diag(^c_kR, ^c_kR) ^kV
         R = sp.Matrix(chain.rotation(k, c))
         inv = sp.ImmutableMatrix(_simplify(inv * sp.diag(R, R), group=None))
     return InverseJacobian._result(inv, coordinates=chain.coordinates, frame=k, row_names=names,
@@ -270,9 +273,15 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
             return JointRates._result(q, coordinates=chain.coordinates, frame=inv.frame, singular=inv.singular,
                                       chain=chain, twist=sp.ImmutableMatrix(V))
         return np.array(inv.at(at) * V, dtype=float).reshape(-1)
+    # no closed form (not square, or not compact): a least-squares solve at the configuration, with the
+    # Jacobian evaluated numerically (its program form for a long chain)
     J = chain.jacobian(frame=0 if frame is None else frame, task=task)
     vals = _values(chain, at)
-    A = np.array(J.matrix.xreplace({k: sp.sympify(v) for k, v in vals.items()}), dtype=float)
+    params = {k: v for k, v in vals.items() if k not in set(chain.coordinates)}
+    q = np.array([float(vals[c]) for c in chain.coordinates])
+    A = np.asarray(J.lambdify(params=params)(q), dtype=float)
+    if J.form == "closed" and task is None:   # the default task rows, as inverse_jacobian takes them
+        A = A[[J.row_names.index(r) for r in J.task]]
     V = np.asarray(_twist(twist, A.shape[0]), dtype=float).reshape(-1)
     return np.linalg.lstsq(A, V, rcond=None)[0]
 
@@ -365,7 +374,8 @@ class InverseVelocity:
         ValueError
             For ``damping ≤ 0`` (0 is :meth:`joint_rates`).
         """
-        if not (isinstance(damping, (int, float)) and np.isfinite(damping) and damping > 0):
+        if not (isinstance(damping, numbers.Real) and not isinstance(damping, bool) and np.isfinite(damping)
+                and damping > 0):
             raise ValueError(f"damping must be a number > 0, got {damping!r} (0 is joint_rates, the pseudo-inverse)")
         q = self._q(q)
         V = self._v(twist, q)

@@ -188,6 +188,8 @@ class NumericFunction:
     """
 
     def __init__(self, flat, spec, entries, shape, backend, program=None):
+        self._recipe = (tuple(flat), tuple(spec), tuple(entries), tuple(shape), backend,
+                        None if program is None else (tuple(program[0]), tuple(program[1])))
         self.symbols = tuple(flat)
         self.spec = tuple(spec)
         self.shape = tuple(shape)
@@ -327,6 +329,11 @@ class NumericFunction:
             return out
         return self._numpy(x, np.empty(S + self.shape) if out is None else out)
 
+    def __reduce__(self):
+        # pickled as its recipe (symbols, statements): a Dask worker rebuilds it, the C backend from the
+        # verified on-disk cache where it shares the machine's file system, compiling once otherwise
+        return (NumericFunction, self._recipe)
+
     def __repr__(self):
         ins = ", ".join(n for n, _ in self.spec)
         return f"<NumericFunction ({ins}) -> {self.shape}, backend={self.backend}, {self.ops} ops>"
@@ -351,10 +358,13 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) 
         As in ``sympy.lambdify``; a sequence (e.g. ``chain.coordinates``)
         becomes one array argument whose last axis holds its symbols.
     expr : expression, Matrix, or list
-    backend : {"numpy", "c", "c-or-numpy"}
+    backend : {"numpy", "c", "c-or-numpy", "jax", "torch", "casadi"}
         ``"c-or-numpy"`` asks for the C backend and falls back to numpy
         where it cannot compile (the result's ``backend`` and
-        ``fallback_reason`` say what happened).
+        ``fallback_reason`` say what happened). ``"jax"``, ``"torch"`` and
+        ``"casadi"`` need their extras and return a
+        :class:`symkin.backends.ArrayFunction` or a ``casadi.Function``
+        (see :mod:`symkin.backends`).
     params : mapping, optional
         Values for parameters (link lengths), substituted before code
         generation; keys are symbols or their names.
@@ -389,11 +399,30 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) 
     >>> g.backend in ("c", "numpy"), float(g(0.0))
     (True, 1.0)
     """
+    other = backend if backend in ("jax", "torch", "casadi") else None
+    if other is not None:
+        from .backends import require
+
+        require(other)  # a missing extra says which one before any work
+        backend = "numpy"
+    elif backend not in ("numpy", "c", "c-or-numpy"):
+        raise ValueError(f"unknown backend {backend!r}; expected 'numpy', 'c', 'c-or-numpy', 'jax', 'torch' or "
+                         "'casadi'")
     if getattr(expr, "form", None) == "program":  # a symkin.program.Program: its statements are the code
         flat, spec, entries, shape, reps = prepare_program(args, expr, params)
-        return NumericFunction(flat, spec, entries, shape, backend, program=(reps, entries))
-    flat, spec, entries, shape = prepare(args, expr, params)
-    return NumericFunction(flat, spec, entries, shape, backend)
+        fn = NumericFunction(flat, spec, entries, shape, backend, program=(reps, entries))
+    else:
+        flat, spec, entries, shape = prepare(args, expr, params)
+        fn = NumericFunction(flat, spec, entries, shape, backend)
+    if other == "casadi":
+        from .backends import casadi_function
+
+        return casadi_function(fn)
+    if other is not None:
+        from .backends import array_function
+
+        return array_function(fn, other)
+    return fn
 
 
 def prepare_program(args, program, params):

@@ -81,7 +81,7 @@ def _jdot(chain, progress, max_ops):
     S, Ss = [0, 0, 0], [None] * n
     for i in range(n - 1, -1, -1):
         Ss[i] = S
-        S = [b.name(sp.expand(S[k] + Jv[i][k] * qd[i]), f"nu_{i}_{'xyz'[k]}") for k in range(3)]
+        S = [b.name(sp.expand(S[k] + Jv[i][k] * qd[i]), f"nu_{i + 1}_{'xyz'[k]}") for k in range(3)]
     cols = []
     for i in range(n):
         if kinds[i] == "R":

@@ -142,7 +142,7 @@ class LinkVelocities(Sequence):
             if e.described_in == j:
                 out.append(e)
                 continue
-            R = self._chain.rotation(e.frame, j)
+            R = self._chain.rotation(e.described_in, j)  # from the frame it is described in
             w = matmul(R, e.omega)
             v = matmul(R, e.v)
             if simp is not None:

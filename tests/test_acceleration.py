@@ -223,3 +223,27 @@ def test_compiled_and_exported_like_every_result(rng):
     P = ch.jacobian_dot_rates()
     q, qd = rng.uniform(-3, 3, 20), rng.normal(size=20)
     np.testing.assert_allclose(P.lambdify(backend="c")(q, qd), P.lambdify()(q, qd), atol=1e-11)
+
+
+@pytest.mark.parametrize("name, kwargs", [("scara", dict(link=2, frame=4)),
+                                          ("stanford", dict(frame=5, link=3, point=(0.1, -0.2, 0.3))),
+                                          ("planar_3r", dict(point=(0.1, 0.2, 0.3), frame=1))])
+def test_a_point_on_an_earlier_link_described_in_a_later_frame(name, kwargs, rng):
+    """Joints beyond the point's link still turn the frame of description: J̇ and H against differences."""
+    arm = robots.get(name, numeric=True)
+    J = arm.jacobian(form="closed", **kwargs).lambdify()
+    Jd, H = arm.jacobian_dot(form="closed", **kwargs).lambdify(), arm.hessian(form="closed", **kwargs).lambdify()
+    h = 1e-6
+    for q, qd, _ in _states(arm, rng, 4):
+        np.testing.assert_allclose(Jd(q, qd), (J(q + h * qd) - J(q - h * qd)) / (2 * h), atol=1e-7)
+        for j, e in enumerate(np.eye(arm.dof) * h):
+            np.testing.assert_allclose(H(q)[j], (J(q + e) - J(q - e)) / (2 * h), atol=1e-7)
+
+
+def test_in_frame_of_an_in_frame_is_the_direct_one():
+    arm = robots.scara()
+    acc = arm.link_accelerations()
+    N = arm.n_frames
+    assert trig_equal(acc.base().in_frame(2)[N].twist_dot, acc.in_frame(2)[N].twist_dot)
+    vel = arm.link_velocities()
+    assert trig_equal(vel.base().in_frame(2)[N].twist, vel.in_frame(2)[N].twist)

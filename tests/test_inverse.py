@@ -158,3 +158,23 @@ def test_bad_input_gets_clear_errors():
         iv.pinv(np.zeros(6))
     with pytest.raises(ValueError, match="no value for theta_6"):
         arm.joint_rates([0] * 6, at={"theta_1": 0, "theta_2": 0, "theta_3": 0, "theta_4": 0, "theta_5": 1})
+
+
+def test_numeric_fallback_frames_and_damping_types(rng):
+    """A 9-axis chain (no closed form: the program's J at the configuration), an inverse formed in another
+    frame of a planar arm, and numpy scalars as the damping."""
+    from symkin.random_chains import random_dh_chain
+
+    ch = random_dh_chain(9, seed=2, numeric=True)
+    q = rng.uniform(-3, 3, 9)
+    V = rng.normal(size=6)
+    qd = ch.joint_rates(V, at=dict(zip(ch.coordinates, q)))
+    np.testing.assert_allclose(ch.jacobian().lambdify()(q) @ qd, V, atol=1e-9)
+    arm = robots.planar_3r()
+    J1 = arm.inverse_jacobian(frame=1)
+    assert J1.frame == 1
+    f_inv, f_J = J1.lambdify(), arm.jacobian(frame=1, task=J1.row_names).lambdify()
+    q3 = np.array([0.3, 0.9, -0.4])
+    np.testing.assert_allclose(f_inv(q3) @ f_J(q3), np.eye(3), atol=1e-12)
+    iv = robots.panda(numeric=True).inverse_velocity(backend="numpy")
+    assert iv.dls(np.full(7, 0.3), np.ones(6), damping=np.float32(0.05)).shape == (7,)

@@ -1,0 +1,279 @@
+r"""Numeric functions for JAX, PyTorch and CasADi, from the same CSE as the numpy and C backends.
+
+``symkin.lambdify(args, expr, backend=...)`` (and ``result.lambdify(backend=...)``)
+with
+
+* ``"jax"``: a pure function of ``jax.numpy`` arrays, jit-able, vmap-able
+  and differentiable; batch-first like numpy (inputs of broadcast shape
+  ``S`` give ``S + shape``). Computation happens in the inputs' precision:
+  float64 needs JAX's x64 mode on, ``jax.config.update("jax_enable_x64",
+  True)`` before the first array is made (JAX's default is float32).
+* ``"torch"``: a function of ``torch`` tensors, batch-first, autograd
+  through it; the result's dtype and device follow the inputs (no host
+  round trips); fine inside an ``nn.Module``'s ``forward``.
+* ``"casadi"``: a ``casadi.Function`` over SX symbols named after the
+  coordinates (one input per argument group, ``q`` and ``q_dot`` for a
+  chain's coordinates and rates), with the CSE's shared intermediates shared
+  in the expression graph, for optimal control (``casadi.Opti``) or
+  CasADi's own C code generation.
+
+Each is an optional extra -- ``pip install 'symkin[jax]'``, ``[torch]``,
+``[casadi]`` -- imported only when asked for; a missing one raises an
+``ImportError`` naming the extra. The statements are those of the numpy
+backend's CSE (a program form's named intermediates as they are).
+
+Examples
+--------
+>>> from symkin import robots
+>>> J = robots.planar_2r(numeric=True).jacobian(task="position")
+>>> f = J.lambdify(backend="casadi")          # needs the casadi extra
+>>> f
+Function(f:(q[2])->(out[3x2]) SXFunction)
+>>> f([0.0, 0.5]).full().round(4).tolist()
+[[-0.4794, -0.4794], [1.8776, 0.8776], [0.0, 0.0]]
+
+References
+----------
+Ghosal, lecture 19 (the quantities these functions compute).
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+
+import sympy as sp
+from sympy.printing.pycode import pycode
+
+__all__ = ["ArrayFunction", "array_function", "casadi_function", "BACKENDS", "require"]
+
+#: backend -> (module to import, the extra that installs it)
+BACKENDS = {"jax": ("jax", "jax"), "torch": ("torch", "torch"), "casadi": ("casadi", "casadi"),
+            "dask": ("dask.array", "dask")}
+
+
+def require(backend: str):
+    """Import the module a backend needs, or raise an ``ImportError`` naming the extra to install."""
+    module, extra = BACKENDS[backend]
+    try:
+        return importlib.import_module(module)
+    except ImportError as exc:
+        raise ImportError(f"backend={backend!r} needs the {module.split('.')[0]} package, which is not installed "
+                          f"({exc}); install it with: pip install 'symkin[{extra}]'") from None
+
+
+# ---------------------------------------------------------------------------
+# JAX and PyTorch: generated Python over the array module
+# ---------------------------------------------------------------------------
+
+_FUNCS = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "sqrt")
+
+
+def _namespace(backend):
+    if backend == "jax":
+        require("jax")
+        import jax.numpy as xp
+
+        ns = {name: getattr(xp, {"asin": "arcsin", "acos": "arccos", "atan": "arctan",
+                                 "atan2": "arctan2"}.get(name, name)) for name in _FUNCS}
+        ns.update(_stack=lambda xs: xp.stack(xs, axis=-1), _asarray=xp.asarray,
+                  _broadcast=lambda ps: xp.broadcast_arrays(*ps), _cat=lambda ps: xp.concatenate(ps, axis=-1),
+                  _copysign=xp.copysign)
+        return ns
+    torch = require("torch")
+    ns = {name: getattr(torch, name) for name in _FUNCS if name not in ("asin", "acos", "atan")}
+    ns.update(asin=torch.asin, acos=torch.acos, atan=torch.atan, _stack=lambda xs: torch.stack(xs, dim=-1),
+              _asarray=torch.as_tensor, _broadcast=lambda ps: torch.broadcast_tensors(*ps),
+              _cat=lambda ps: torch.cat(ps, dim=-1), _copysign=torch.copysign)
+    return ns
+
+
+def _source(fn) -> str:
+    """``def f(x)`` over the array module: columns of ``x`` in, ``S + shape`` out."""
+    reps, reduced = fn.cse
+    sub = {s: sp.Symbol(f"_x{i}") for i, s in enumerate(fn.symbols)}
+    lines = ["def f(x):", "    _z = x[..., 0] * 0"]
+    lines += [f"    _x{i} = x[..., {i}]" for i in range(len(fn.symbols))]
+    for s, e in reps:
+        lines.append(f"    {s} = {_code(e.xreplace(sub))}")
+    outs = []
+    for e in reduced:
+        e = e.xreplace(sub)
+        # a constant entry (0, 1, l_1 with its value put in) still has the batch shape
+        outs.append(f"_z + {_code(e)}" if not e.free_symbols else _code(e))
+    lines.append(f"    return _stack([{', '.join(outs)}]).reshape(x.shape[:-1] + {tuple(fn.shape)!r})")
+    return "\n".join(lines)
+
+
+def _code(e) -> str:
+    text = pycode(e, fully_qualified_modules=False)
+    return text.replace("copysign(", "_copysign(")
+
+
+class ArrayFunction:
+    """A JAX or PyTorch function ``f(*args)`` of one of symkin's results (see :mod:`symkin.backends`).
+
+    Attributes
+    ----------
+    backend : str
+        ``"jax"`` or ``"torch"``.
+    shape : tuple
+        The shape of one result.
+    ops : int
+        Operations of the statements (the same CSE as the numpy backend).
+    source : str
+        The generated Python.
+    """
+
+    def __init__(self, fn, backend):
+        self.backend = backend
+        self.shape = fn.shape
+        self.spec = fn.spec
+        self.ops = fn.ops
+        self.source = _source(fn)
+        ns = _namespace(backend)
+        ns["pi"] = math.pi
+        exec(compile(self.source, f"<symkin {backend} function>", "exec"), ns)  # noqa: S102 -- generated above
+        self._f = ns["f"]
+        self._ns = ns
+
+    def __call__(self, *values):
+        if len(values) != len(self.spec):
+            names = ", ".join(n for n, _ in self.spec)
+            raise TypeError(f"expected {len(self.spec)} argument(s) ({names}), got {len(values)}")
+        ns = self._ns
+        pieces = []
+        for (name, k), v in zip(self.spec, values):
+            a = ns["_asarray"](v)
+            if k is None:
+                a = a[..., None]
+            elif tuple(a.shape[-1:]) != (k,):
+                raise ValueError(f"argument {name!r} needs a last axis of length {k}, got shape {tuple(a.shape)}")
+            pieces.append(a)
+        if len(pieces) > 1:
+            dtype = _common_dtype(self.backend, pieces)
+            batch = [p[..., :1] for p in pieces]
+            shapes = [tuple(b.shape[:-1]) for b in ns["_broadcast"](batch)]
+            pieces = [_expand(self.backend, p.astype(dtype) if self.backend == "jax" else p.to(dtype),
+                              shapes[0]) for p in pieces]
+            x = ns["_cat"](pieces)
+        else:
+            x = pieces[0]
+        return self._f(x)
+
+    def __repr__(self):
+        ins = ", ".join(n for n, _ in self.spec)
+        return f"<ArrayFunction ({ins}) -> {self.shape}, backend={self.backend}, {self.ops} ops>"
+
+
+def _common_dtype(backend, pieces):
+    if backend == "jax":
+        import jax.numpy as jnp
+
+        return jnp.result_type(*pieces)
+    import torch
+
+    dtype = pieces[0].dtype
+    for p in pieces[1:]:
+        dtype = torch.promote_types(dtype, p.dtype)
+    return dtype
+
+
+def _expand(backend, p, S):
+    if backend == "jax":
+        import jax.numpy as jnp
+
+        return jnp.broadcast_to(p, tuple(S) + tuple(p.shape[-1:]))
+    return p.expand(*(tuple(S) + tuple(p.shape[-1:])))
+
+
+def array_function(fn, backend):
+    """An :class:`ArrayFunction` from a :class:`symkin.numeric.NumericFunction`'s statements."""
+    return ArrayFunction(fn, backend)
+
+
+# ---------------------------------------------------------------------------
+# CasADi: the statements as an SX graph
+# ---------------------------------------------------------------------------
+
+def _to_casadi(e, env, ca):
+    """A SymPy expression as CasADi SX, over ``env`` (symbol -> SX)."""
+    cache = {}
+
+    def go(x):
+        if x in env:
+            return env[x]
+        if x in cache:
+            return cache[x]
+        if x.is_Number or x.is_NumberSymbol:
+            r = float(x)
+        elif x.is_Add:
+            r = 0
+            for a in x.args:
+                r = r + go(a)
+        elif x.is_Mul:
+            r = 1
+            for a in x.args:
+                r = r * go(a)
+        elif x.is_Pow:
+            base, exp = x.args
+            if exp == sp.S.Half:
+                r = ca.sqrt(go(base))
+            elif exp == -1:
+                r = 1 / go(base)
+            else:
+                r = go(base) ** (int(exp) if exp.is_Integer else float(exp))
+        elif isinstance(x, sp.Abs):
+            r = ca.fabs(go(x.args[0]))
+        elif isinstance(x, sp.atan2):
+            r = ca.atan2(go(x.args[0]), go(x.args[1]))
+        elif isinstance(x, sp.Function) and x.func.__name__ in _CASADI_FUNCS:
+            r = getattr(ca, _CASADI_FUNCS[x.func.__name__])(go(x.args[0]))
+        else:
+            raise TypeError(f"backend='casadi' cannot translate {x.func.__name__} ({x})")
+        cache[x] = r
+        return r
+
+    return go(e)
+
+
+_CASADI_FUNCS = {"sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin", "acos": "acos", "atan": "atan",
+                 "sinh": "sinh", "cosh": "cosh", "tanh": "tanh", "exp": "exp", "log": "log", "sqrt": "sqrt",
+                 "sign": "sign"}
+
+
+def casadi_function(fn, name: str = "f"):
+    """A ``casadi.Function`` of a :class:`symkin.numeric.NumericFunction`'s statements.
+
+    Inputs: one SX column per argument group, its elements named after the
+    symbols (``theta_1`` …); the input is called ``q`` for joint
+    coordinates, ``q_dot`` for their rates (``x0``, ``x1`` … otherwise).
+    Output ``out``: the result's shape (a column for a vector; a
+    Hessian's ``(n, 6, n)`` as ``n × 6n``, CasADi matrices being 2-D).
+    """
+    ca = require("casadi")
+    from .coords import Coordinate
+
+    env, inputs, names = {}, [], []
+    i = 0
+    for k, (label, n) in enumerate(fn.spec):
+        syms = fn.symbols[i:i + (n or 1)]
+        i += n or 1
+        sx = ca.vertcat(*[ca.SX.sym(str(s)) for s in syms])
+        for j, s in enumerate(syms):
+            env[s] = sx[j]
+        inputs.append(sx)
+        orders = {s.order for s in syms if isinstance(s, Coordinate)}
+        base = {0: "q", 1: "q_dot", 2: "q_ddot"}.get(orders.pop()) if len(orders) == 1 and all(
+            isinstance(s, Coordinate) for s in syms) else None
+        names.append(base if base and base not in names else f"x{k}")
+    reps, reduced = fn.cse
+    for s, e in reps:
+        env[s] = _to_casadi(e, env, ca)
+    vals = [_to_casadi(e, env, ca) for e in reduced]
+    shape = fn.shape
+    rows, cols = (shape[0], 1) if len(shape) == 1 else (1, 1) if not shape else (shape[0], int(len(vals) // shape[0]))
+    out = ca.SX.zeros(rows, cols)
+    for idx, v in enumerate(vals):
+        out[idx // cols, idx % cols] = v
+    return ca.Function(name, inputs, [out], names, ["out"])

@@ -1,0 +1,156 @@
+"""The JAX, PyTorch and CasADi backends (symkin.backends) against the numpy backend.
+
+Tier 2: for the catalogue's Jacobians (closed forms) and a long chain's
+program form, every backend equals the numpy backend to 1e-12 in float64
+on seeded random batches; autodiff identities (``jax.jacfwd``, ``jax.grad``
+and torch autograd of the FK position against the Jacobian's linear rows);
+jit, vmap, dtype
+and device following the input, use inside an ``nn.Module``; CasADi's
+function with named inputs, and its own generated C compiled and run
+against symkin's C backend. Importing symkin imports none of them, and a
+missing one names its extra.
+"""
+
+import importlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from symkin import robots
+from symkin.random_chains import random_dh_chain
+
+import jax  # noqa: E402  (test extra: a hard requirement, never skipped)
+
+jax.config.update("jax_enable_x64", True)
+import jax.numpy as jnp  # noqa: E402
+import torch  # noqa: E402
+import casadi as ca  # noqa: E402
+
+ARMS = sorted(robots.CLOSED_FORM)
+TOL = 1e-12
+
+
+def _batch(chain, rng, n=64):
+    half = np.array([np.pi if k == "R" else 0.5 for k in chain.kinds if k in ("R", "P")])
+    return rng.uniform(-1, 1, (n, len(half))) * half
+
+
+@pytest.mark.parametrize("name", ARMS)
+def test_every_backend_equals_numpy_on_the_catalogue_jacobians(name, rng):
+    arm = robots.get(name, numeric=True)
+    J = arm.jacobian()
+    ref = J.lambdify()
+    Q = _batch(arm, rng)
+    want = ref(Q)
+    np.testing.assert_allclose(np.asarray(J.lambdify(backend="jax")(jnp.asarray(Q))), want, atol=TOL)
+    np.testing.assert_allclose(J.lambdify(backend="torch")(torch.as_tensor(Q)).numpy(), want, atol=TOL)
+    fc = J.lambdify(backend="casadi")
+    assert isinstance(fc, ca.Function) and fc.name_in() == ["q"]
+    for q, w in zip(Q[:8], want[:8]):
+        np.testing.assert_allclose(np.array(fc(q)), w, atol=TOL)
+
+
+def test_a_long_chains_program_and_its_rates(rng):
+    ch = random_dh_chain(20, seed=3, numeric=True)
+    P, Jdq = ch.jacobian(), ch.jacobian_dot_rates()
+    assert P.form == "program"
+    Q, V = rng.uniform(-3, 3, (16, 20)), rng.normal(size=(16, 20))
+    want = P.lambdify()(Q)
+    np.testing.assert_allclose(np.asarray(jax.jit(P.lambdify(backend="jax"))(jnp.asarray(Q))), want, atol=1e-11)
+    np.testing.assert_allclose(P.lambdify(backend="torch")(torch.as_tensor(Q)).numpy(), want, atol=1e-11)
+    want = Jdq.lambdify()(Q, V)
+    got = Jdq.lambdify(backend="jax")(jnp.asarray(Q), jnp.asarray(V))
+    np.testing.assert_allclose(np.asarray(got), want, atol=1e-11)
+    fc = Jdq.lambdify(backend="casadi")
+    assert fc.name_in() == ["q", "q_dot"]
+    np.testing.assert_allclose(np.array(fc(Q[0], V[0])).ravel(), want[0], atol=1e-11)
+
+
+@pytest.mark.parametrize("name", ["puma560", "ur5", "stanford"])
+def test_autodiff_of_the_forward_kinematics_is_the_jacobian(name, rng):
+    import symkin
+
+    arm = robots.get(name, numeric=True)
+    N = arm.n_frames
+    p = arm.transform(N)[:3, 3]
+    J = arm.jacobian().lambdify()
+    fk_j = symkin.lambdify([arm.coordinates], p, params=arm.parameters, backend="jax")
+    fk_t = symkin.lambdify([arm.coordinates], p, params=arm.parameters, backend="torch")
+    for q in _batch(arm, rng, 5):
+        np.testing.assert_allclose(np.asarray(jax.jacfwd(fk_j)(jnp.asarray(q))), J(q)[:3], atol=TOL)
+        jt = torch.autograd.functional.jacobian(fk_t, torch.as_tensor(q))
+        np.testing.assert_allclose(jt.numpy(), J(q)[:3], atol=TOL)
+        # a scalar through jax.grad: d|p|²/dq = 2 pᵀ J_v
+        g = jax.grad(lambda x: jnp.sum(fk_j(x) ** 2))(jnp.asarray(q))
+        np.testing.assert_allclose(np.asarray(g), 2 * np.asarray(fk_j(jnp.asarray(q))) @ J(q)[:3], atol=1e-11)
+
+
+def test_vmap_broadcasting_dtype_and_device_follow_the_input(rng):
+    arm = robots.puma560(numeric=True)
+    fj, ft = arm.jacobian().lambdify(backend="jax"), arm.jacobian().lambdify(backend="torch")
+    Q = _batch(arm, rng, 6)
+    np.testing.assert_allclose(np.asarray(jax.vmap(fj)(jnp.asarray(Q))), np.asarray(fj(jnp.asarray(Q))), atol=TOL)
+    assert fj(jnp.zeros(6)).shape == (6, 6) and fj(jnp.zeros((2, 3, 6))).shape == (2, 3, 6, 6)
+    t32 = ft(torch.zeros(4, 6, dtype=torch.float32))
+    assert t32.dtype == torch.float32 and t32.shape == (4, 6, 6) and t32.device.type == "cpu"
+    assert t32[0, 5, 0].item() == 1.0           # a constant entry (ω_z of joint 1) broadcast to the batch
+    # inside an nn.Module, gradients reach a parameter
+    fk = arm.jacobian().lambdify(backend="torch")
+
+    class Reach(torch.nn.Module):
+        def __init__(self):
+            super().__init__()
+            self.q = torch.nn.Parameter(torch.zeros(6, dtype=torch.float64))
+
+        def forward(self):
+            return fk(self.q)[:3].pow(2).sum()
+
+    m = Reach()
+    m().backward()
+    assert m.q.grad is not None and m.q.grad.shape == (6,)
+    # two arguments broadcast against each other
+    fd = arm.jacobian_dot_rates().lambdify(backend="torch")
+    out = fd(torch.as_tensor(Q), torch.ones(6, dtype=torch.float64))
+    assert out.shape == (6, 6)
+
+
+def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng):
+    """CasADi's own C (compiled here, loaded as an external) against symkin's C backend."""
+    arm = robots.ur5(numeric=True)
+    J = arm.jacobian()
+    fc = J.lambdify(backend="casadi")
+    c_file = fc.generate("ur5_jac.c", {"with_header": False})
+    src = tmp_path / "ur5_jac.c"
+    src.write_text(open(c_file).read())
+    lib = tmp_path / "ur5_jac.so"
+    subprocess.run(["cc", "-O2", "-shared", "-fPIC", str(src), "-o", str(lib)], check=True)
+    ext = ca.external(fc.name(), str(lib))
+    mine = J.lambdify(backend="c")
+    for q in _batch(arm, rng, 10):
+        np.testing.assert_allclose(np.array(ext(q)), mine(q), atol=TOL)
+    # an optimal-control use: the SX graph composes (one Gauss-Newton step towards a reachable point)
+    q = ca.SX.sym("q", 6)
+    assert ca.Function("jj", [q], [ca.mtimes(fc(q).T, fc(q))]).size_out(0) == (6, 6)
+
+
+def test_importing_symkin_imports_no_backend_and_a_missing_one_names_its_extra(monkeypatch):
+    code = "import symkin, sys; print([m for m in ('jax', 'torch', 'casadi', 'dask') if m in sys.modules])"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+    import symkin.backends as backends
+
+    real = importlib.import_module
+
+    def missing(name, *a, **k):
+        if name.split(".")[0] in ("jax", "torch", "casadi", "dask"):
+            raise ImportError(f"No module named {name!r}")
+        return real(name, *a, **k)
+
+    monkeypatch.setattr(backends.importlib, "import_module", missing)
+    for backend, extra in (("jax", "jax"), ("torch", "torch"), ("casadi", "casadi")):
+        with pytest.raises(ImportError, match=rf"pip install 'symkin\[{extra}\]'"):
+            robots.planar_2r(numeric=True).jacobian().lambdify(backend=backend)
+    with pytest.raises(ValueError, match="unknown backend 'tensorflow'"):
+        robots.planar_2r(numeric=True).jacobian().lambdify(backend="tensorflow")
