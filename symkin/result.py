@@ -293,7 +293,8 @@ class FrameVector(MatrixResult):
     point : ImmutableMatrix or None
         For a twist of a point other than the origin, its coordinates in {i}.
 
-    ``lambdify()`` takes ``(coordinates, rates)``.
+    ``lambdify()`` takes ``(coordinates, rates)``, and the joint
+    accelerations too for ``omega_dot``, ``V_dot`` and ``twist_dot``.
 
     Examples
     --------
@@ -308,6 +309,8 @@ class FrameVector(MatrixResult):
     _meta = ("quantity", "frame", "described_in", "chain", "point")
 
     def _lambdify_args(self):
+        if self.quantity in ("omega_dot", "V_dot", "twist_dot"):  # accelerations: q, q_dot and q_ddot
+            return _chain_args(self.chain) + (tuple(q.rate.rate for q in self.chain.coordinates),)
         return _chain_args(self.chain)
 
     def _default_params(self):

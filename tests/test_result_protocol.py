@@ -60,6 +60,18 @@ RESULTS = {
     "rotation-point-velocity": (lambda: symkin.point_velocity(symkin.euler("ZYZ", symkin.coordinates("alpha beta gamma")),
                                                               (1, 0, 0)),
                                 lambda r: [r.coordinates, [q.rate for q in r.coordinates]], ("quantity",)),
+    "jacobian-dot": (lambda: robots.planar_2r().jacobian_dot(), lambda r: [r.coordinates, [q.rate for q in r.coordinates]],
+                     ("chain", "frame", "link", "point", "row_names", "coordinates")),
+    "jacobian-dot-rates": (lambda: robots.planar_3r().jacobian_dot_rates(frame=2),
+                           lambda r: [r.coordinates, [q.rate for q in r.coordinates]], ("frame", "row_names")),
+    "link-omega-dot": (lambda: robots.planar_3r().link_accelerations()[3].omega_dot,
+                       lambda r: [r.chain.coordinates, r.chain.rates, [q.rate.rate for q in r.chain.coordinates]],
+                       ("quantity", "frame", "described_in")),
+    "link-V-dot": (lambda: robots.planar_2r().link_accelerations()[2].v_dot,
+                   lambda r: [r.chain.coordinates, r.chain.rates, [q.rate.rate for q in r.chain.coordinates]],
+                   ("quantity", "frame")),
+    "inverse-jacobian": (lambda: robots.planar_2r().inverse_jacobian(), lambda r: [r.coordinates],
+                         ("chain", "frame", "row_names", "singular", "coordinates")),
 }
 
 NAMES = sorted(RESULTS)
