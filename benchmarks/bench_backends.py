@@ -78,7 +78,12 @@ def casadi_c(fc, q, out):
     import tempfile
 
     d = tempfile.mkdtemp(prefix="symkin-casadi-")
-    src = fc.generate(os.path.join(d, "ur5_jac.c"), {"with_header": False})
+    here = os.getcwd()
+    os.chdir(d)            # CasADi writes the file into the working directory
+    try:
+        src = os.path.join(d, fc.generate("ur5_jac.c", {"with_header": False}))
+    finally:
+        os.chdir(here)
     lib = os.path.join(d, "ur5_jac.so")
     subprocess.run(["cc", "-O3", "-march=native", "-shared", "-fPIC", src, "-o", lib], check=True)
     so = ctypes.CDLL(lib)

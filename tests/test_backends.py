@@ -116,14 +116,13 @@ def test_vmap_broadcasting_dtype_and_device_follow_the_input(rng):
     assert out.shape == (6, 6)
 
 
-def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng):
+def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng, monkeypatch):
     """CasADi's own C (compiled here, loaded as an external) against symkin's C backend."""
     arm = robots.ur5(numeric=True)
     J = arm.jacobian()
     fc = J.lambdify(backend="casadi")
-    c_file = fc.generate("ur5_jac.c", {"with_header": False})
-    src = tmp_path / "ur5_jac.c"
-    src.write_text(open(c_file).read())
+    monkeypatch.chdir(tmp_path)           # CasADi writes the file into the working directory
+    src = tmp_path / fc.generate("ur5_jac.c", {"with_header": False})
     lib = tmp_path / "ur5_jac.so"
     subprocess.run(["cc", "-O2", "-shared", "-fPIC", str(src), "-o", str(lib)], check=True)
     ext = ca.external(fc.name(), str(lib))
