@@ -83,17 +83,29 @@ def _namespace(backend):
     torch = require("torch")
     ns = {name: getattr(torch, name) for name in _FUNCS if name not in ("asin", "acos", "atan")}
     ns.update(asin=torch.asin, acos=torch.acos, atan=torch.atan, _stack=lambda xs: torch.stack(xs, dim=-1),
+              _stack0=lambda xs: torch.stack(xs, dim=0),
               _asarray=torch.as_tensor, _broadcast=lambda ps: torch.broadcast_tensors(*ps),
               _cat=lambda ps: torch.cat(ps, dim=-1), _copysign=torch.copysign)
     return ns
 
 
-def _source(fn) -> str:
-    """``def f(x)`` over the array module: columns of ``x`` in, ``S + shape`` out."""
+def _source(fn, backend) -> str:
+    """``def f(x)`` over the array module: columns of ``x`` in, ``S + shape`` out.
+
+    For PyTorch the inputs are made contiguous columns first and the
+    outputs stacked along a leading axis then moved last: eager element-wise
+    kernels on strided columns are several times slower (456 against 131
+    ns a configuration for the UR5 Jacobian). XLA fuses either layout.
+    """
     reps, reduced = fn.cse
     sub = {s: sp.Symbol(f"_x{i}") for i, s in enumerate(fn.symbols)}
-    lines = ["def f(x):", "    _z = x[..., 0] * 0"]
-    lines += [f"    _x{i} = x[..., {i}]" for i in range(len(fn.symbols))]
+    lines = ["def f(x):"]
+    if backend == "torch":
+        lines += ["    _c = x.movedim(-1, 0).contiguous()", "    _z = _c[0] * 0"]
+        lines += [f"    _x{i} = _c[{i}]" for i in range(len(fn.symbols))]
+    else:
+        lines += ["    _z = x[..., 0] * 0"]
+        lines += [f"    _x{i} = x[..., {i}]" for i in range(len(fn.symbols))]
     for s, e in reps:
         lines.append(f"    {s} = {_code(e.xreplace(sub))}")
     outs = []
@@ -101,7 +113,11 @@ def _source(fn) -> str:
         e = e.xreplace(sub)
         # a constant entry (0, 1, l_1 with its value put in) still has the batch shape
         outs.append(f"_z + {_code(e)}" if not e.free_symbols else _code(e))
-    lines.append(f"    return _stack([{', '.join(outs)}]).reshape(x.shape[:-1] + {tuple(fn.shape)!r})")
+    if backend == "torch":
+        lines.append(f"    return _stack0([{', '.join(outs)}]).movedim(0, -1).reshape(x.shape[:-1] + "
+                     f"{tuple(fn.shape)!r})")
+    else:
+        lines.append(f"    return _stack([{', '.join(outs)}]).reshape(x.shape[:-1] + {tuple(fn.shape)!r})")
     return "\n".join(lines)
 
 
@@ -130,7 +146,7 @@ class ArrayFunction:
         self.shape = fn.shape
         self.spec = fn.spec
         self.ops = fn.ops
-        self.source = _source(fn)
+        self.source = _source(fn, backend)
         ns = _namespace(backend)
         ns["pi"] = math.pi
         exec(compile(self.source, f"<symkin {backend} function>", "exec"), ns)  # noqa: S102 -- generated above
