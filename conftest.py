@@ -124,6 +124,9 @@ SLOW_TESTS = (
     "tests/test_inverse.py::test_long_chain_gradient_uses_the_program_hessian",
     "tests/test_inverse.py::test_damped_least_squares_is_bounded_at_a_singularity",
     "tests/test_inverse.py::*[[]panda]",
+    # Doctests that import CasADi or Dask.
+    "symkin/backends.py::*",
+    "symkin/sweep.py::*",
     "tests/test_inverse.py::test_numeric_fallback_frames_and_damping_types",
     "tests/test_program.py::test_last_link_velocity_is_the_jacobian_times_the_rates_at_20_axes",
     "tests/test_program.py::test_operation_count_grows_linearly",

@@ -21,12 +21,21 @@ import pytest
 from symkin import robots
 from symkin.random_chains import random_dh_chain
 
-import jax  # noqa: E402  (test extra: a hard requirement, never skipped)
+# JAX, PyTorch and CasADi (test extra: hard requirements, never skipped) are imported when the first
+# test here runs, not when pytest collects the file: the fast tier deselects it and should not pay
+# seconds of imports for it.
+jax = jnp = torch = ca = None
 
-jax.config.update("jax_enable_x64", True)
-import jax.numpy as jnp  # noqa: E402
-import torch  # noqa: E402
-import casadi as ca  # noqa: E402
+
+@pytest.fixture(scope="module", autouse=True)
+def _libraries():
+    global jax, jnp, torch, ca
+    import casadi as ca
+    import jax
+    import jax.numpy as jnp
+    import torch
+
+    jax.config.update("jax_enable_x64", True)
 
 ARMS = sorted(robots.CLOSED_FORM)
 TOL = 1e-12

@@ -14,11 +14,10 @@ import pytest
 from symkin import robots
 from symkin.sweep import sweep
 
-import distributed  # noqa: E402  (test extra: a hard requirement, never skipped)
-
-
 @pytest.fixture(scope="module")
 def client():
+    import distributed  # test extra: a hard requirement, never skipped (imported here, not at collection)
+
     cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, memory_limit="1GiB", processes=True,
                                        dashboard_address=None)
     c = distributed.Client(cluster)
