@@ -168,3 +168,10 @@ def test_width_estimate_against_pdflatex(tmp_path):
     worst = samples[int(np.argmin(ratios))]
     assert ratios.min() >= 0.95, (ratios.min(), worst)
     assert ratios.max() <= 1.35, (ratios.max(), samples[int(np.argmax(ratios))])
+
+
+@pytest.mark.parametrize("name", ["planar_3r", "puma560", "ur5"])
+def test_link_acceleration_documents_fit(name, tmp_path):
+    """Issue 14's accelerations, printed like the velocity equations (one equation per link quantity)."""
+    doc = robots.get(name).link_accelerations().to_derivation()
+    _fits(doc, tmp_path, f"{name}_accelerations")
