@@ -38,14 +38,11 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 
-import pinocchio as pin  # noqa: E402
-
 import symkin  # noqa: E402
 
-# JAX and PyTorch are imported in main(), not here: Dask's worker processes re-import this file as
-# their main module, and should not carry 700 MB of array libraries they do not use.
-jax = jnp = torch = None
-from bench_numeric import build_model, interleave  # noqa: E402
+# JAX, PyTorch and Pinocchio are imported in main(), not here: Dask's worker processes re-import this
+# file as their main module, and should not carry hundreds of MB of libraries they do not use.
+jax = jnp = torch = pin = build_model = interleave = None
 
 
 def setup():
@@ -190,10 +187,12 @@ def sweep_table(points):
 
 
 def main(argv=None):
-    global jax, jnp, torch
+    global jax, jnp, torch, pin, build_model, interleave
     import jax
     import jax.numpy as jnp
+    import pinocchio as pin
     import torch
+    from bench_numeric import build_model, interleave
 
     jax.config.update("jax_enable_x64", True)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
