@@ -95,7 +95,7 @@ def _source(fn, backend) -> str:
     For PyTorch the inputs are made contiguous columns first and the
     outputs stacked along a leading axis then moved last: eager element-wise
     kernels on strided columns are several times slower (456 against 131
-    ns a configuration for the UR5 Jacobian). XLA fuses either layout.
+    ns a configuration for the UR5 Jacobian). For JAX the layout made no measurable difference.
     """
     reps, reduced = fn.cse
     sub = {s: sp.Symbol(f"_x{i}") for i, s in enumerate(fn.symbols)}
