@@ -35,12 +35,13 @@ Matrix([[l_1*sin(theta_2)*theta_1_ddot - l_1*cos(theta_2)*theta_1_dot**2, l_1*si
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from .coords import time_derivative
+from .propagation import FrameSequence
 from .result import FrameVector
 from .simplification import matmul
 from .simplification import simplify as _simplify
@@ -106,30 +107,13 @@ class FrameAcceleration:
         return "$$%s$$" % self._lecture_latex()
 
 
-class LinkAccelerations(Sequence):
+class LinkAccelerations(FrameSequence):
     """Accelerations of frames 0 … N of a chain, each in its own frame (a read-only sequence).
 
     ``acc[i]`` is a :class:`FrameAcceleration`; :meth:`in_frame` describes
     all of them in another frame. Jupyter shows every link's in one
     aligned block.
     """
-
-    def __init__(self, chain, entries, described_in=None):
-        self._chain = chain
-        self._entries = tuple(entries)
-        self._described_in = described_in
-
-    def __getitem__(self, i):
-        if isinstance(i, slice):
-            return self._entries[i]
-        return self._entries[self._chain._check_index(i)]
-
-    def __len__(self):
-        return len(self._entries)
-
-    @property
-    def chain(self):
-        return self._chain
 
     def in_frame(self, j: int) -> "LinkAccelerations":
         r"""The same accelerations described in frame {j}: ``{}^{j}\dot{ω}_i = {}^{j}_{i}R\,{}^{i}\dot{ω}_i``.

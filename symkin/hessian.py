@@ -98,10 +98,10 @@ class JacobianDot(MatrixResult):
         return f"JacobianDot {self.rows}x{self.cols} of frame {self.link}, described in frame {self.frame}"
 
 
-class JacobianDotRates(MatrixResult):
+class JacobianDotRates(JacobianDot):
     r"""``J̇ q̇``: the terms of ``d/dt(J q̇)`` that are products of rates (in {0}: ``V̇ = J q̈ + J̇ q̇``).
 
-    ``lambdify()`` takes ``(q, q_dot)``.
+    Same metadata and arguments as :class:`JacobianDot`; ``lambdify()`` takes ``(q, q_dot)``.
 
     Examples
     --------
@@ -110,13 +110,8 @@ class JacobianDotRates(MatrixResult):
     Matrix([[-l_1*cos(theta_1)*theta_1_dot**2 - l_2*(theta_1_dot**2 + 2*theta_1_dot*theta_2_dot + theta_2_dot**2)*cos(theta_1 + theta_2), -l_1*sin(theta_1)*theta_1_dot**2 - l_2*(theta_1_dot**2 + 2*theta_1_dot*theta_2_dot + theta_2_dot**2)*sin(theta_1 + theta_2), 0]])
     """
 
-    _meta = ("coordinates", "frame", "link", "point", "chain", "row_names")
-
-    def _lambdify_args(self):
-        return (self.coordinates, tuple(q.rate for q in self.coordinates))
-
-    def _default_params(self):
-        return None if self.chain is None else self.chain.parameters
+    def describe(self) -> str:
+        return f"JacobianDotRates {self.rows}x1 of frame {self.link}, described in frame {self.frame}"
 
     def _latex_label(self) -> str:
         return _label("J_dot", self.chain, self.frame) + r"\,\dot{q}"

@@ -39,7 +39,7 @@ from .result import FrameVector
 from .simplification import matmul
 from .simplification import simplify as _simplify
 
-__all__ = ["FrameVelocity", "LinkVelocities", "link_velocities"]
+__all__ = ["FrameVelocity", "FrameSequence", "LinkVelocities", "link_velocities"]
 
 
 @dataclass(frozen=True)
@@ -102,20 +102,13 @@ def _aligned(rows) -> str:
     return "\\begin{aligned}" + " \\\\ ".join(rows) + "\\end{aligned}"
 
 
-class LinkVelocities(Sequence):
-    """Velocities of frames 0 … N of a chain (a read-only sequence).
+class FrameSequence(Sequence):
+    """Per-frame values 0 … N of a chain: ``seq[i]`` by frame index (negative from the end), a slice, ``len``."""
 
-    ``vel[i]`` is a :class:`FrameVelocity`; :meth:`in_frame` describes all
-    of them in another frame, :meth:`base` in {0}. In Jupyter the
-    velocities of links 1 … N show in one aligned block in the lecture's
-    notation (``{}^{1}\\omega_{1}``, ``{}^{1}\\mathbf{V}_{1}``, …).
-    """
-
-    def __init__(self, chain, entries, described_in=None, simplify=None):
+    def __init__(self, chain, entries, described_in=None):
         self._chain = chain
         self._entries = tuple(entries)
         self._described_in = described_in
-        self._simplify = simplify
 
     def __getitem__(self, i):
         if isinstance(i, slice):
@@ -128,6 +121,20 @@ class LinkVelocities(Sequence):
     @property
     def chain(self):
         return self._chain
+
+
+class LinkVelocities(FrameSequence):
+    """Velocities of frames 0 … N of a chain (a read-only sequence).
+
+    ``vel[i]`` is a :class:`FrameVelocity`; :meth:`in_frame` describes all
+    of them in another frame, :meth:`base` in {0}. In Jupyter the
+    velocities of links 1 … N show in one aligned block in the lecture's
+    notation (``{}^{1}\\omega_{1}``, ``{}^{1}\\mathbf{V}_{1}``, …).
+    """
+
+    def __init__(self, chain, entries, described_in=None, simplify=None):
+        super().__init__(chain, entries, described_in)
+        self._simplify = simplify
 
     def in_frame(self, j: int, group: str | None = "terms") -> "LinkVelocities":
         """The same velocities described in frame {j}: ``{}^jω_i = {}^j_iR {}^iω_i``.
