@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .coords import time_derivative
-from .propagation import FrameSequence
+from .propagation import FrameSequence, _aligned
 from .result import FrameVector
 from .simplification import matmul
 from .simplification import simplify as _simplify
@@ -101,7 +101,7 @@ class FrameAcceleration:
         return [r"%s &= %s" % (x._latex_label(), latex(x.matrix)) for x in (self.omega_dot, self.v_dot)]
 
     def _lecture_latex(self) -> str:
-        return "\\begin{aligned}" + " \\\\ ".join(self._lecture_rows()) + "\\end{aligned}"
+        return _aligned(self._lecture_rows())
 
     def _repr_latex_(self) -> str:
         return "$$%s$$" % self._lecture_latex()
@@ -112,8 +112,11 @@ class LinkAccelerations(FrameSequence):
 
     ``acc[i]`` is a :class:`FrameAcceleration`; :meth:`in_frame` describes
     all of them in another frame. Jupyter shows every link's in one
-    aligned block.
+    aligned block, and ``to_derivation()`` makes a document of them.
     """
+
+    _vectors = (("omega_dot", "omega_dot"), ("V_dot", "v_dot"))
+    _title = "Link accelerations"
 
     def in_frame(self, j: int) -> "LinkAccelerations":
         r"""The same accelerations described in frame {j}: ``{}^{j}\dot{ω}_i = {}^{j}_{i}R\,{}^{i}\dot{ω}_i``.
@@ -136,27 +139,6 @@ class LinkAccelerations(FrameSequence):
     def base(self) -> "LinkAccelerations":
         """Accelerations described in {0}."""
         return self.in_frame(0)
-
-    def to_derivation(self, title: str | None = None):
-        """These accelerations as a :class:`symkin.Derivation` (lecture notation)."""
-        from .document import Derivation
-        from .printing import quantity
-
-        doc = Derivation(title or f"Link accelerations of {self._chain.name}")
-        j = self._described_in
-        for e in self._entries[1:]:
-            lab = self._chain.frame_label(e.frame)
-            ref = lab if j is None else self._chain.frame_label(j) if j else "0"
-            doc.equation(quantity("omega_dot", lab, ref), e.omega_dot)
-            doc.equation(quantity("V_dot", lab, ref), e.v_dot)
-        return doc
-
-    def _lecture_latex(self) -> str:
-        shown = self._entries[1:] or self._entries
-        return "\\begin{aligned}" + " \\\\ ".join(row for e in shown for row in e._lecture_rows()) + "\\end{aligned}"
-
-    def _repr_latex_(self) -> str:
-        return "$$%s$$" % self._lecture_latex()
 
     def __repr__(self):
         where = "own frames" if self._described_in is None else f"frame {self._described_in}"

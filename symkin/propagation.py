@@ -122,6 +122,37 @@ class FrameSequence(Sequence):
     def chain(self):
         return self._chain
 
+    #: (quantity kind, attribute) of the two vectors each entry holds, and the documents' default title
+    _vectors = (("omega", "omega"), ("V", "v"))
+    _title = "Link velocities"
+
+    def to_derivation(self, title: str | None = None):
+        """These values as a :class:`symkin.Derivation` (lecture notation), one equation per vector.
+
+        References
+        ----------
+        Ghosal, lecture 19, eqs. 13–18.
+        """
+        from .document import Derivation
+        from .printing import quantity
+
+        doc = Derivation(title or f"{self._title} of {self._chain.name}")
+        j = self._described_in
+        for e in self._entries[1:]:
+            lab = self._chain.frame_label(e.frame)
+            ref = lab if j is None else self._chain.frame_label(j) if j else "0"
+            for kind, attr in self._vectors:
+                doc.equation(quantity(kind, lab, ref), getattr(e, attr))
+        return doc
+
+    def _lecture_latex(self) -> str:
+        """Every link's vectors (frames 1 … N) as one ``aligned`` block."""
+        shown = self._entries[1:] or self._entries
+        return _aligned([row for e in shown for row in e._lecture_rows()])
+
+    def _repr_latex_(self) -> str:
+        return "$$%s$$" % self._lecture_latex()
+
 
 class LinkVelocities(FrameSequence):
     """Velocities of frames 0 … N of a chain (a read-only sequence).
@@ -160,33 +191,6 @@ class LinkVelocities(FrameSequence):
     def base(self) -> "LinkVelocities":
         """Velocities described in {0} (``{}^0ω_i``, ``{}^0V_i``)."""
         return self.in_frame(0)
-
-    def to_derivation(self, title: str | None = None):
-        """These velocities as a :class:`symkin.Derivation` (lecture notation).
-
-        References
-        ----------
-        Ghosal, lecture 19, eqs. 13–18.
-        """
-        from .document import Derivation
-        from .printing import quantity
-
-        doc = Derivation(title or f"Link velocities of {self._chain.name}")
-        j = self._described_in
-        for e in self._entries[1:]:
-            lab = self._chain.frame_label(e.frame)
-            ref = lab if j is None else self._chain.frame_label(j) if j else "0"
-            doc.equation(quantity("omega", lab, ref), e.omega)
-            doc.equation(quantity("V", lab, ref), e.v)
-        return doc
-
-    def _lecture_latex(self) -> str:
-        """Every link's ``ω`` and ``V`` (frames 1 … N) as one ``aligned`` block."""
-        shown = self._entries[1:] or self._entries
-        return _aligned([row for e in shown for row in e._lecture_rows()])
-
-    def _repr_latex_(self) -> str:
-        return "$$%s$$" % self._lecture_latex()
 
     def __repr__(self):
         where = "own frames" if self._described_in is None else f"frame {self._described_in}"

@@ -56,7 +56,57 @@ def _rebuild(cls, matrix, meta):
     return cls._result(matrix, **meta)
 
 
-class MatrixResult(_Plain):
+class _Result:
+    """What matrix and array results share: pickling with their metadata, ``lambdify``, ``srepr``.
+
+    A subclass keeps its plain SymPy value in ``_plain`` and lists its
+    metadata names in ``_meta``.
+    """
+
+    _meta: tuple = ()
+
+    def __reduce_ex__(self, protocol):
+        return _rebuild, (type(self), self._plain, {k: getattr(self, k) for k in self._meta})
+
+    def __reduce__(self):
+        return self.__reduce_ex__(2)
+
+    def _lambdify_args(self):
+        """The argument groups of :meth:`lambdify` (a tuple of symbol sequences)."""
+        raise NotImplementedError(f"{type(self).__name__} does not say its arguments")
+
+    def _default_params(self):
+        return None
+
+    def lambdify(self, backend: str = "numpy", params=None):
+        """A fast broadcasting numeric function of this result.
+
+        The same as ``symkin.lambdify(args, self, backend=backend,
+        params=params)`` with ``args`` the result's own argument groups (for
+        a Jacobian the joint coordinates; see each class): a batch of shape
+        ``S`` gives ``S + self.shape``. ``params`` defaults to the published
+        parameter values of the chain or mechanism the result comes from;
+        pass ``{}`` to keep every parameter symbolic (``lambdify`` then
+        refuses, naming the free ones).
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> f = robots.puma560().jacobian().lambdify()
+        >>> f([0, 0, 0, 0, 0, 0]).shape
+        (6, 6)
+        """
+        from .numeric import lambdify
+
+        if params is None:
+            params = self._default_params()
+        return lambdify(list(self._lambdify_args()), self._plain, backend=backend, params=params)
+
+    def _sympyrepr(self, printer) -> str:
+        return printer._print(self._plain)  # srepr names the plain class, so eval(srepr(J)) works
+
+
+class MatrixResult(_Result, _Plain):
     """Base of symkin's matrix-valued results: an ``ImmutableMatrix`` with metadata.
 
     Subclasses list their metadata names in ``_meta`` and are built with
@@ -77,7 +127,6 @@ class MatrixResult(_Plain):
     (Matrix([[1, 2]]), 'ImmutableDenseMatrix')
     """
 
-    _meta: tuple = ()
     _latex_label = None  # a LaTeX name shown in Jupyter, e.g. "{}^{0}[J]"
     form = "closed"  # closed-form entries (a symkin.program.Program says "program")
 
@@ -116,12 +165,6 @@ class MatrixResult(_Plain):
     def __hash__(self):
         return hash(self._plain)  # Basic's hash would mix in the class name
 
-    def __reduce_ex__(self, protocol):
-        return _rebuild, (type(self), self.matrix, {k: getattr(self, k) for k in self._meta})
-
-    def __reduce__(self):
-        return self.__reduce_ex__(2)
-
     def __getnewargs__(self):
         return self.args
 
@@ -131,40 +174,7 @@ class MatrixResult(_Plain):
         """The entries as a plain ``ImmutableMatrix`` (no metadata)."""
         return self._plain
 
-    def _lambdify_args(self):
-        """The argument groups of :meth:`lambdify` (a tuple of symbol sequences)."""
-        raise NotImplementedError(f"{type(self).__name__} does not say its arguments")
-
-    def _default_params(self):
-        return None
-
-    def lambdify(self, backend: str = "numpy", params=None):
-        """A fast broadcasting numeric function of this result.
-
-        The same as ``symkin.lambdify(args, self, backend=backend,
-        params=params)`` with ``args`` the result's own argument groups (for
-        a Jacobian the joint coordinates; see each class). ``params`` defaults
-        to the published parameter values of the chain or mechanism the
-        result comes from; pass ``{}`` to keep every parameter symbolic
-        (``lambdify`` then refuses, naming the free ones).
-
-        Examples
-        --------
-        >>> from symkin import robots
-        >>> f = robots.puma560().jacobian().lambdify()
-        >>> f([0, 0, 0, 0, 0, 0]).shape
-        (6, 6)
-        """
-        from .numeric import lambdify
-
-        if params is None:
-            params = self._default_params()
-        return lambdify(list(self._lambdify_args()), self.matrix, backend=backend, params=params)
-
     # --- display -------------------------------------------------------------
-    def _sympyrepr(self, printer) -> str:
-        return printer._print(self.matrix)  # srepr names the plain class, so eval(srepr(J)) works
-
     def _lecture_latex(self) -> str:
         """The display without delimiters: ``label = matrix`` in the lecture's notation."""
         from .printing import latex
@@ -185,11 +195,7 @@ class MatrixResult(_Plain):
 _PlainArray = sp.ImmutableDenseNDimArray
 
 
-def _rebuild_array(cls, array, meta):
-    return cls._result(array, **meta)
-
-
-class ArrayResult(_PlainArray):
+class ArrayResult(_Result, _PlainArray):
     """Base of symkin's array-valued results (a kinematic Hessian): an ``ImmutableDenseNDimArray`` with metadata.
 
     The array counterpart of :class:`MatrixResult`: to SymPy and numpy it
@@ -207,7 +213,6 @@ class ArrayResult(_PlainArray):
     ((2, 1, 2), True, 'ImmutableDenseNDimArray', 'ImmutableDenseNDimArray')
     """
 
-    _meta: tuple = ()
     _latex_label = None
     form = "closed"
 
@@ -245,33 +250,10 @@ class ArrayResult(_PlainArray):
     def __ne__(self, other):
         return not self == other
 
-    def __reduce_ex__(self, protocol):
-        return _rebuild_array, (type(self), self.array, {k: getattr(self, k) for k in self._meta})
-
-    def __reduce__(self):
-        return self.__reduce_ex__(2)
-
     @property
     def array(self) -> sp.ImmutableDenseNDimArray:
         """The entries as a plain ``ImmutableDenseNDimArray`` (no metadata)."""
         return self._plain
-
-    def _lambdify_args(self):
-        raise NotImplementedError(f"{type(self).__name__} does not say its arguments")
-
-    def _default_params(self):
-        return None
-
-    def lambdify(self, backend: str = "numpy", params=None):
-        """A broadcasting numeric function: a batch of shape ``S`` gives ``S + self.shape``."""
-        from .numeric import lambdify
-
-        if params is None:
-            params = self._default_params()
-        return lambdify(list(self._lambdify_args()), self.array, backend=backend, params=params)
-
-    def _sympyrepr(self, printer) -> str:
-        return printer._print(self.array)
 
 
 def _chain_args(chain):
