@@ -57,6 +57,14 @@ def _named_columns(chain, progress, max_ops):
     return w, kinds, Jv, z
 
 
+def _jacobian(kinds, Jv, z):
+    """The 6 × n Jacobian in {0} from the named columns: ``[J_v; z]`` (rotary), ``[z; 0]`` (prismatic)."""
+    n = len(kinds)
+    if not n:
+        return sp.zeros(6, 0)
+    return sp.Matrix(6, n, lambda r, c: (Jv[c] + (z[c] if kinds[c] == "R" else [0, 0, 0]))[r])
+
+
 def _in_frame(w, chain, frame, M, J, omega):
     """``diag(Rᵀ, Rᵀ)(M - diag([ω], [ω]) J)``: the derivative of ``{}^{k}J`` from the {0} quantities."""
     if not frame:
@@ -90,7 +98,7 @@ def _jdot(chain, progress, max_ops):
         else:
             cols.append(_cross(Ws[i], z[i]) + [0, 0, 0])
     Jd = sp.Matrix(6, n, lambda r, c: cols[c][r]) if n else sp.zeros(6, 0)
-    J = sp.Matrix(6, n, lambda r, c: (Jv[c] + (z[c] if kinds[c] == "R" else [0, 0, 0]))[r]) if n else sp.zeros(6, 0)
+    J = _jacobian(kinds, Jv, z)
     return w, Jd, J, Ws, kinds
 
 
@@ -162,7 +170,7 @@ def hessian_program(chain, frame: int = 0, progress: Callable | None = None,
     w, kinds, Jv, z = _named_columns(chain, progress, max_ops)
     n = len(kinds)
     k = chain._check_index(frame)
-    J = sp.Matrix(6, n, lambda r, c: (Jv[c] + (z[c] if kinds[c] == "R" else [0, 0, 0]))[r]) if n else sp.zeros(6, 0)
+    J = _jacobian(kinds, Jv, z)
     blocks = []
     for j in range(n):
         cols = []
