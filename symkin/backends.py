@@ -139,9 +139,33 @@ class ArrayFunction:
         Operations of the statements (the same CSE as the numpy backend).
     source : str
         The generated Python.
+    pure : callable
+        The statements as element-wise array operations only (``f`` on the
+        packed input ``(..., n)``): what runs on GPUs, under autodiff, and
+        where :attr:`kernel` is ``"array"``.
+    kernel : str
+        ``"c"``: float64 inputs on the CPU run symkin's compiled C kernel
+        (the C backend's, JAX through XLA's foreign function interface as
+        jaxlib calls LAPACK, PyTorch on the tensors' own memory); everything
+        else runs :attr:`pure`. ``"array"``: always :attr:`pure` (no C
+        compiler, or ``kernel="array"`` asked for).
+    kernel_reason : str or None
+        Why :attr:`kernel` is ``"array"``.
+
+    Notes
+    -----
+    Why a C kernel: XLA's CPU code for a straight-line program gives every
+    output its own loop, recomputing the sines and cosines each needs, and
+    eager PyTorch makes one pass over memory per operation, so both ran
+    6-35x slower than the C backend on CPU batches. Derivatives never go
+    through the kernel: JAX differentiates :attr:`pure` (a ``custom_jvp``
+    whose tangent is :attr:`pure`'s), and a PyTorch tensor that needs a
+    gradient takes :attr:`pure`, so autodiff of any order is exact.
     """
 
-    def __init__(self, fn, backend):
+    def __init__(self, fn, backend, kernel: str = "auto"):
+        if kernel not in ("auto", "c", "array"):
+            raise ValueError(f"unknown kernel {kernel!r}; expected 'auto', 'c' or 'array'")
         self.backend = backend
         self.shape = fn.shape
         self.spec = fn.spec
@@ -150,8 +174,19 @@ class ArrayFunction:
         ns = _namespace(backend)
         ns["pi"] = math.pi
         exec(compile(self.source, f"<symkin {backend} function>", "exec"), ns)  # noqa: S102 -- generated above
-        self._f = ns["f"]
+        self.pure = ns["f"]
         self._ns = ns
+        self._f, self.kernel, self.kernel_reason = self.pure, "array", "kernel='array' was asked for"
+        if kernel != "array":
+            from .cbuild import CompileError
+
+            try:
+                self._f = (_jax_with_c if backend == "jax" else _torch_with_c)(fn, self.pure)
+                self.kernel, self.kernel_reason = "c", None
+            except CompileError as exc:
+                if kernel == "c":
+                    raise
+                self.kernel_reason = str(exc)
 
     def __call__(self, *values):
         if len(values) != len(self.spec):
@@ -203,9 +238,78 @@ def _expand(backend, p, S):
     return p.expand(*(tuple(S) + tuple(p.shape[-1:])))
 
 
-def array_function(fn, backend):
+def array_function(fn, backend, kernel: str = "auto"):
     """An :class:`ArrayFunction` from a :class:`symkin.numeric.NumericFunction`'s statements."""
-    return ArrayFunction(fn, backend)
+    return ArrayFunction(fn, backend, kernel)
+
+
+_XLA_TARGETS: set = set()
+
+
+def _jax_with_c(fn, pure):
+    """``pure``, but with float64 on the CPU through the C kernel as an XLA FFI custom call.
+
+    Raises :class:`symkin.cbuild.CompileError` when the kernel cannot be built.
+    """
+    import jax
+    import jax.numpy as jnp
+    import jaxlib
+    from jax import lax
+
+    from .numeric import _build_c
+
+    module, _ = _build_c(fn, xla_ffi=jaxlib.__version__, include_dirs=[jax.ffi.include_dir()])
+    name = module.__name__                       # a hash of the source: one target per kernel and jaxlib
+    if name not in _XLA_TARGETS:
+        jax.ffi.register_ffi_target(name, module.xla_handler(), platform="cpu")
+        _XLA_TARGETS.add(name)
+    shape = tuple(fn.shape)
+
+    def cpu(x):
+        out = jax.ShapeDtypeStruct(x.shape[:-1] + shape, x.dtype)
+        return jax.ffi.ffi_call(name, out, vmap_method="broadcast_all")(x)
+
+    @jax.custom_jvp
+    def f(x):
+        if x.dtype != jnp.float64:
+            return pure(x)
+        return lax.platform_dependent(x, cpu=cpu, default=pure)
+
+    @f.defjvp
+    def _jvp(primals, tangents):
+        (x,), (t,) = primals, tangents
+        return f(x), jax.jvp(pure, (x,), (t,))[1]
+
+    return f
+
+
+def _torch_with_c(fn, pure):
+    """``pure``, but a float64 CPU tensor that needs no gradient goes through the C kernel in place."""
+    import numpy as np
+    import torch
+
+    from .numeric import NumericFunction
+
+    recipe = list(fn._recipe)
+    recipe[4] = "c"
+    kernel = NumericFunction(*recipe)._kernel    # raises CompileError without a compiler
+    shape = tuple(fn.shape)
+    wrapped = getattr(getattr(torch._C, "_functorch", None), "is_functorch_wrapped_tensor", lambda t: False)
+
+    def f(x):
+        if (type(x) is torch.Tensor and x.dtype is torch.float64 and x.device.type == "cpu"
+                and not (x.requires_grad and torch.is_grad_enabled()) and not wrapped(x)
+                and not torch.compiler.is_compiling()):
+            try:
+                xn = np.require(x.detach().numpy(), np.float64, "CA")
+            except RuntimeError:                 # e.g. a tensor with its negative bit set
+                return pure(x)
+            out = np.empty(xn.shape[:-1] + shape)
+            kernel(xn, out)
+            return torch.from_numpy(out)
+        return pure(x)
+
+    return f
 
 
 # ---------------------------------------------------------------------------

@@ -130,8 +130,42 @@ static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
     Py_RETURN_NONE;
 }}
 
+#ifdef SYMKIN_XLA_FFI
+/* The same kernel as an XLA FFI handler (XLA's C API, version XLA_FFI_API_MAJOR.MINOR), for the JAX
+   backend on CPU: one float64 argument (..., N_IN), one float64 result (..., N_OUT), row-major.
+   The Python side only ever calls it with those (symkin.backends). */
+#include "xla/ffi/api/c_api.h"
+
+static XLA_FFI_Error *xla_handler(XLA_FFI_CallFrame *frame) {{
+    if (frame->extension_start != NULL && frame->extension_start->type == XLA_FFI_Extension_Metadata) {{
+        XLA_FFI_Metadata *m = ((XLA_FFI_Metadata_Extension *)frame->extension_start)->metadata;
+        m->api_version.struct_size = XLA_FFI_Api_Version_STRUCT_SIZE;
+        m->api_version.extension_start = NULL;
+        m->api_version.major_version = XLA_FFI_API_MAJOR;
+        m->api_version.minor_version = XLA_FFI_API_MINOR;
+        m->traits = 0;
+        return NULL;
+    }}
+    if (frame->stage != XLA_FFI_ExecutionStage_EXECUTE || frame->args.size != 1 || frame->rets.size != 1)
+        return NULL;
+    const XLA_FFI_Buffer *x = (const XLA_FFI_Buffer *)frame->args.args[0];
+    XLA_FFI_Buffer *y = (XLA_FFI_Buffer *)frame->rets.rets[0];
+    Py_ssize_t n = 1;
+    for (int64_t i = 0; i + 1 < x->rank; i++) n *= (Py_ssize_t)x->dims[i];
+    run((const double *)x->data, (double *)y->data, n);
+    return NULL;
+}}
+
+static PyObject *xla_capsule(PyObject *self, PyObject *unused) {{
+    return PyCapsule_New((void *)xla_handler, NULL, NULL);
+}}
+#endif
+
 static PyMethodDef methods[] = {{
     {{"eval", (PyCFunction)(void (*)(void))eval, METH_FASTCALL, "eval(x, out): evaluate a batch"}},
+#ifdef SYMKIN_XLA_FFI
+    {{"xla_handler", xla_capsule, METH_NOARGS, "the kernel as an XLA FFI handler (a PyCapsule)"}},
+#endif
     {{NULL, NULL, 0, NULL}}
 }};
 
@@ -233,7 +267,8 @@ def cache_dir(path=None) -> str:
 # Source, verification, build
 # ---------------------------------------------------------------------------
 
-def extension_source(n_in: int, n_out: int, body: str, block_body: str) -> tuple[str, str]:
+def extension_source(n_in: int, n_out: int, body: str, block_body: str, xla_ffi: str | None = None
+                     ) -> tuple[str, str]:
     """The module name and C source of an extension with ``eval(x, out)``.
 
     Parameters
@@ -246,6 +281,11 @@ def extension_source(n_in: int, n_out: int, body: str, block_body: str) -> tuple
     block_body : str
         The same for a block of :data:`C_BLOCK` configurations
         (see :func:`symkin.numeric.c_block_body`).
+    xla_ffi : str, optional
+        Also export the kernel as an XLA FFI handler (``xla_handler()``, a
+        PyCapsule for ``jax.ffi.register_ffi_target``); the string (jaxlib's
+        version) goes into the source, so another jaxlib gets its own
+        module. Compile with ``include_dirs=[jax.ffi.include_dir()]``.
 
     Returns
     -------
@@ -265,6 +305,8 @@ def extension_source(n_in: int, n_out: int, body: str, block_body: str) -> tuple
     """
     template = _EXT_TEMPLATE.format(n_in=n_in, n_out=n_out, body=body, block_body=block_body,
                                     block=C_BLOCK, modname="@MODNAME@")
+    if xla_ffi is not None:
+        template = f"/* XLA FFI handler for jaxlib {xla_ffi} */\n#define SYMKIN_XLA_FFI 1\n" + template
     digest = hashlib.sha256((template + " ".join(C_FLAGS) + " two-step" + sys.version).encode()).hexdigest()[:16]
     modname = f"_symkin_{digest}"
     return modname, template.replace("@MODNAME@", modname)
@@ -337,7 +379,7 @@ def _place(d, modname, built, digest) -> str:
             return path
 
 
-def _compile(d, modname, source) -> str:
+def _compile(d, modname, source, include_dirs=()) -> str:
     cc = compiler()
     if cc is None:
         raise CompileError(f"the C backend needs a C compiler (cc, gcc or clang on PATH, or $CC); {_NO_C}")
@@ -352,7 +394,7 @@ def _compile(d, modname, source) -> str:
             fh.write(source)
         include = sysconfig.get_paths()["include"]
         obj = modname + ".o"
-        steps = ([cc, *C_COMPILE_FLAGS, f"-I{include}", "-c", src, "-o", obj],
+        steps = ([cc, *C_COMPILE_FLAGS, f"-I{include}", *(f"-I{i}" for i in include_dirs), "-c", src, "-o", obj],
                  [cc, *C_LINK_FLAGS, obj, "-o", out, "-lm"])
         for cmd in steps:
             try:  # relative names in the build directory: the same source gives the same bytes
@@ -384,7 +426,7 @@ _LOCKS: dict = {}
 _LOCKS_GUARD = threading.Lock()
 
 
-def load_extension(modname: str, source: str, directory=None):
+def load_extension(modname: str, source: str, directory=None, include_dirs=()):
     """Import the compiled extension ``modname``, building and caching it if needed.
 
     A cached file is imported only if its SHA-256 matches its record;
@@ -397,6 +439,8 @@ def load_extension(modname: str, source: str, directory=None):
         As returned by :func:`extension_source`.
     directory : str, optional
         The cache directory (default: :func:`cache_dir`).
+    include_dirs : sequence of str, optional
+        Further header directories for the compiler (the XLA FFI headers).
 
     Returns
     -------
@@ -430,7 +474,7 @@ def load_extension(modname: str, source: str, directory=None):
     with lock:
         if key in _LOADED:
             return _LOADED[key]
-        path = _verified(d, modname) or _compile(d, modname, source)
+        path = _verified(d, modname) or _compile(d, modname, source, include_dirs)
         # libgomp reads its settings when it is first loaded (with the first
         # compiled module). Its default busy-wait after a parallel loop steals a
         # core from the caller on small machines and in Jupyter; passive waiting

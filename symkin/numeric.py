@@ -519,11 +519,11 @@ def c_block_body(symbols, entries, block: int, n_in: int, n_out: int, indent="  
     return "\n".join(lines)
 
 
-def _build_c(fn):
+def _build_c(fn, xla_ffi=None, include_dirs=()):
     body = c_kernel_body(fn.symbols, fn.entries, cse=fn.cse)
     block_body = c_block_body(fn.symbols, fn.entries, C_BLOCK, fn.n_inputs, fn.n_outputs, cse=fn.cse)
-    modname, source = extension_source(fn.n_inputs, fn.n_outputs, body, block_body)
-    return load_extension(modname, source), source
+    modname, source = extension_source(fn.n_inputs, fn.n_outputs, body, block_body, xla_ffi=xla_ffi)
+    return load_extension(modname, source, include_dirs=include_dirs), source
 
 
 @functools.lru_cache(maxsize=None)

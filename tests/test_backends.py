@@ -20,6 +20,7 @@ import pytest
 
 from symkin import robots
 from symkin.random_chains import random_dh_chain
+from symkin.numeric import c_available
 
 # JAX, PyTorch and CasADi (test extra: hard requirements, never skipped) are imported when the first
 # test here runs, not when pytest collects the file: the fast tier deselects it and should not pay
@@ -53,8 +54,14 @@ def test_every_backend_equals_numpy_on_the_catalogue_jacobians(name, rng):
     ref = J.lambdify()
     Q = _batch(arm, rng)
     want = ref(Q)
-    np.testing.assert_allclose(np.asarray(J.lambdify(backend="jax")(jnp.asarray(Q))), want, atol=TOL)
-    np.testing.assert_allclose(J.lambdify(backend="torch")(torch.as_tensor(Q)).numpy(), want, atol=TOL)
+    fj, ft = J.lambdify(backend="jax"), J.lambdify(backend="torch")
+    assert fj.kernel == ft.kernel == ("c" if c_available() else "array")
+    # float64 on the CPU runs the C kernel; .pure is the element-wise program (GPUs, autodiff): both checked
+    np.testing.assert_allclose(np.asarray(fj(jnp.asarray(Q))), want, atol=TOL)
+    np.testing.assert_allclose(np.asarray(jax.jit(fj)(jnp.asarray(Q))), want, atol=TOL)
+    np.testing.assert_allclose(np.asarray(jax.jit(fj.pure)(jnp.asarray(Q))), want, atol=TOL)
+    np.testing.assert_allclose(ft(torch.as_tensor(Q)).numpy(), want, atol=TOL)
+    np.testing.assert_allclose(ft.pure(torch.as_tensor(Q)).numpy(), want, atol=TOL)
     fc = J.lambdify(backend="casadi")
     assert isinstance(fc, ca.Function) and fc.name_in() == ["q"]
     for q, w in zip(Q[:8], want[:8]):
@@ -123,6 +130,74 @@ def test_vmap_broadcasting_dtype_and_device_follow_the_input(rng):
     fd = arm.jacobian_dot_rates().lambdify(backend="torch")
     out = fd(torch.as_tensor(Q), torch.ones(6, dtype=torch.float64))
     assert out.shape == (6, 6)
+
+
+def test_the_cpu_kernels_keep_every_transformation_and_derivative(rng):
+    """The C kernel (XLA FFI for JAX, in place for PyTorch) under jit, vmap, autodiff of two orders."""
+    if not c_available():
+        pytest.skip("no C compiler: the kernels are the element-wise programs (tested above)")
+    arm = robots.ur5(numeric=True)
+    fj, ft, fc = (arm.jacobian().lambdify(backend=b) for b in ("jax", "torch", "c"))
+    Q = _batch(arm, rng, 12)
+    Qj, Qt = jnp.asarray(Q), torch.as_tensor(Q)
+    # it really is the custom call on the CPU, and .pure really is not
+    assert "custom_call" in jax.jit(fj).lower(Qj).as_text() and fj.kernel == "c"
+    assert "custom_call" not in jax.jit(fj.pure).lower(Qj).as_text()
+    # nested vmap (the batch axis put in front) and jit of vmap; an empty batch; float32 takes .pure
+    nested = jax.jit(jax.vmap(jax.vmap(fj)))(Qj.reshape(3, 4, 6))
+    np.testing.assert_allclose(np.asarray(nested).reshape(12, 6, 6), fc(Q), atol=TOL)
+    assert fj(jnp.zeros((0, 6))).shape == (0, 6, 6) and ft(torch.zeros(0, 6, dtype=torch.float64)).shape == (0, 6, 6)
+    f32 = fj(Qj.astype(jnp.float32))
+    assert f32.dtype == jnp.float32 and np.abs(np.asarray(f32) - fc(Q)).max() < 1e-5
+    # first and second derivatives: the kernel's custom_jvp differentiates .pure, so they agree exactly,
+    # and dJ/dq matches central differences of the C backend
+    q = Q[0]
+    dJ = np.asarray(jax.jit(jax.jacfwd(fj))(jnp.asarray(q)))
+    h = 1e-6
+    fd = np.stack([(fc(q + h * e) - fc(q - h * e)) / (2 * h) for e in np.eye(6)], axis=-1)
+    np.testing.assert_allclose(dJ, fd, atol=1e-8)
+    np.testing.assert_allclose(dJ, np.asarray(jax.jacfwd(fj.pure)(jnp.asarray(q))), atol=1e-14)
+    H = jax.hessian(lambda x: fj(x)[0, 1])(jnp.asarray(q))
+    np.testing.assert_allclose(np.asarray(H), np.asarray(jax.hessian(lambda x: fj.pure(x)[0, 1])(jnp.asarray(q))),
+                               atol=1e-13)
+    g = jax.jit(jax.vmap(jax.grad(lambda x: jnp.sum(fj(x) ** 2))))(Qj)
+    g_pure = jax.vmap(jax.grad(lambda x: jnp.sum(fj.pure(x) ** 2)))(Qj)
+    np.testing.assert_allclose(np.asarray(g), np.asarray(g_pure), atol=1e-12)
+    # PyTorch: a tensor needing a gradient takes .pure (autograd), under no_grad the kernel; torch.func.vmap
+    # (wrapped tensors) and strided inputs work
+    x = Qt[0].clone().requires_grad_(True)
+    (ft(x) ** 2).sum().backward()
+    np.testing.assert_allclose(x.grad.numpy(), np.asarray(jax.grad(lambda v: jnp.sum(fj(v) ** 2))(Qj[0])),
+                               atol=1e-12)
+    with torch.no_grad():
+        np.testing.assert_allclose(ft(x).numpy(), fc(Q[0]), atol=TOL)
+    np.testing.assert_allclose(torch.func.vmap(ft)(Qt).numpy(), fc(Q), atol=TOL)
+    strided = torch.as_tensor(np.asfortranarray(Q))
+    assert not strided.is_contiguous()
+    np.testing.assert_allclose(ft(strided).numpy(), fc(Q), atol=TOL)
+
+
+def test_without_a_compiler_the_array_backends_run_their_element_wise_programs(rng, tmp_path, monkeypatch):
+    from symkin.backends import array_function
+    from symkin.cbuild import CompileError
+    from symkin.numeric import NumericFunction
+
+    arm = robots.planar_3r(numeric=True)
+    fn = arm.jacobian().lambdify()
+    Q = _batch(arm, rng, 5)
+    monkeypatch.setenv("SYMKIN_CACHE", str(tmp_path / "cache"))   # nothing cached to load
+    monkeypatch.setenv("PATH", str(tmp_path))                       # and no cc, gcc or clang
+    monkeypatch.delenv("CC", raising=False)
+    for backend, conv in (("jax", jnp.asarray), ("torch", torch.as_tensor)):
+        f = array_function(fn, backend)
+        assert f.kernel == "array" and "C compiler" in f.kernel_reason
+        np.testing.assert_allclose(np.asarray(f(conv(Q))), fn(Q), atol=TOL)
+        with pytest.raises(CompileError, match="C compiler"):
+            array_function(fn, backend, kernel="c")
+    assert array_function(fn, "jax", kernel="array").kernel_reason == "kernel='array' was asked for"
+    with pytest.raises(ValueError, match="unknown kernel 'gpu'"):
+        array_function(fn, "jax", kernel="gpu")
+    assert isinstance(fn, NumericFunction)
 
 
 def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng, monkeypatch):
