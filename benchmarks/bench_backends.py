@@ -8,8 +8,10 @@ In one run, interleaved medians (``bench_numeric.interleave``), wall clock:
   vector, and CasADi's own generated C compiled and called through ctypes
   on fixed buffers, as C/C++ optimal-control code calls it), Pinocchio's
   ``computeFrameJacobian(LOCAL_WORLD_ALIGNED)``;
-* a batch of ``--batch`` configurations: numpy, C, jax (jit), torch; a
-  Pinocchio loop and CasADi's ``map`` for reference;
+* a batch of ``--batch`` configurations: numpy, C, jax (jit), torch (both
+  run the C kernel for float64 on the CPU), their ``.pure`` element-wise
+  programs (what runs under autodiff and on GPUs), and CasADi's ``map``
+  for reference;
 * the set-up times printed separately: symbolic derivation, lambdify per
   backend, JAX's trace + compile (first jitted call), CasADi's Function
   build.
@@ -42,7 +44,7 @@ import symkin  # noqa: E402
 
 # JAX, PyTorch and Pinocchio are imported in main(), not here: Dask's worker processes re-import this
 # file as their main module, and should not carry hundreds of MB of libraries they do not use.
-jax = jnp = torch = pin = build_model = interleave = None
+jax = jnp = torch = pin = build_model = interleave = CasadiCall = None
 
 
 def setup():
@@ -60,7 +62,12 @@ def setup():
     t0 = time.perf_counter()
     jit(q0).block_until_ready()
     times["jax trace + compile (one q)"] = time.perf_counter() - t0
+    fns["jax pure"] = jax.jit(fns["jax"].pure)   # the element-wise program alone (XLA's own CPU code)
+    fns["torch pure"] = fns["torch"].pure
     fns["jax"] = jit
+    t0 = time.perf_counter()
+    fns["casadi call"] = CasadiCall(fns["casadi"])
+    times["CasadiCall (buffers)"] = time.perf_counter() - t0
     return arm, fns, times
 
 
@@ -103,7 +110,8 @@ def single(arm, fns, rounds):
     qj, qt = jnp.asarray(q), torch.as_tensor(q)
     ref = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)
     got = {"numpy": fns["numpy"](q), "c": fns["c"](q), "jax": np.asarray(fns["jax"](qj)),
-           "torch": fns["torch"](qt).numpy(), "casadi": np.array(fns["casadi"](q))}
+           "torch": fns["torch"](qt).numpy(), "casadi": np.array(fns["casadi"](q)),
+           "casadi call": fns["casadi call"](q)}
     worst = max(np.abs(v - ref).max() for v in got.values())
     print(f"UR5 J, one configuration: max |diff| against Pinocchio over the backends {worst:.1e}")
     out = np.zeros(36)   # CasADi writes column-major
@@ -118,11 +126,12 @@ def single(arm, fns, rounds):
         "symkin C": lambda: fns["c"](q),
         "symkin jax (jit)": lambda: fns["jax"](qj).block_until_ready(),
         "symkin torch": lambda: fns["torch"](qt),
-        "symkin casadi": lambda: fns["casadi"](q),
+        "symkin casadi (Function call)": lambda: fns["casadi"](q),
+        "symkin casadi (CasadiCall)": lambda: fns["casadi call"](q),
     }, rounds, block_s=0.05)
     ref_t = t["pinocchio computeFrameJacobian"]
     for k, v in t.items():
-        goal = "  (goal <= 2 for casadi)" if "casadi" in k else ""
+        goal = "  (goal <= 2 for casadi)" if "symkin casadi" in k else ""
         print(f"  {k:32s} {v * 1e6:9.2f} µs/call   {v / ref_t:6.2f}x Pinocchio{goal}")
 
 
@@ -131,12 +140,14 @@ def batch(arm, fns, n, rounds):
     Q = rng.uniform(-np.pi, np.pi, (n, 6))
     Qj, Qt = jnp.asarray(Q), torch.as_tensor(Q)
     fns["jax"](Qj).block_until_ready()          # trace for this batch shape first
+    fns["jax pure"](Qj).block_until_ready()
     t0 = time.perf_counter()
     fns["jax"](jnp.asarray(Q[:n // 2])).block_until_ready()
     print(f"\nbatch of {n:,}: (jax trace + compile for a new batch shape {time.perf_counter() - t0:.2f} s)")
     want = fns["c"](Q)
     for name, got in (("numpy", fns["numpy"](Q)), ("jax", np.asarray(fns["jax"](Qj))),
-                      ("torch", fns["torch"](Qt).numpy())):
+                      ("torch", fns["torch"](Qt).numpy()), ("jax pure", np.asarray(fns["jax pure"](Qj))),
+                      ("torch pure", fns["torch pure"](Qt).numpy())):
         assert np.abs(got - want).max() < 1e-12, name
     cmap = fns["casadi"].map(n, "thread", 2)
     t = interleave({
@@ -144,6 +155,8 @@ def batch(arm, fns, n, rounds):
         "symkin numpy": lambda: fns["numpy"](Q),
         "symkin jax (jit)": lambda: fns["jax"](Qj).block_until_ready(),
         "symkin torch": lambda: fns["torch"](Qt),
+        "jax .pure (XLA element-wise)": lambda: fns["jax pure"](Qj).block_until_ready(),
+        "torch .pure (eager element-wise)": lambda: fns["torch pure"](Qt),
         "casadi map (2 threads)": lambda: cmap(Q.T),
     }, rounds)
     c = t["symkin C"]
@@ -187,12 +200,14 @@ def sweep_table(points):
 
 
 def main(argv=None):
-    global jax, jnp, torch, pin, build_model, interleave
+    global jax, jnp, torch, pin, build_model, interleave, CasadiCall
     import jax
     import jax.numpy as jnp
     import pinocchio as pin
     import torch
     from bench_numeric import build_model, interleave
+
+    from symkin.backends import CasadiCall
 
     jax.config.update("jax_enable_x64", True)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])

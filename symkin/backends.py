@@ -45,7 +45,7 @@ import math
 import sympy as sp
 from sympy.printing.pycode import pycode
 
-__all__ = ["ArrayFunction", "array_function", "casadi_function", "BACKENDS", "require"]
+__all__ = ["ArrayFunction", "array_function", "casadi_function", "CasadiCall", "BACKENDS", "require"]
 
 #: backend -> (module to import, the extra that installs it)
 BACKENDS = {"jax": ("jax", "jax"), "torch": ("torch", "torch"), "casadi": ("casadi", "casadi"),
@@ -397,3 +397,82 @@ def casadi_function(fn, name: str = "f"):
     for idx, v in enumerate(vals):
         out[idx // cols, idx % cols] = v
     return ca.Function(name, inputs, [out], names, ["out"])
+
+
+class CasadiCall:
+    """Call a ``casadi.Function`` from Python without CasADi's per-call conversions.
+
+    ``casadi.Function.__call__`` converts its arguments and results to and
+    from ``DM`` on every call (about 16-25 µs). This evaluates through
+    CasADi's own fixed buffers (``Function.buffer()``, CasADi >= 3.6): the
+    arguments are copied into them, the function runs in CasADi's virtual
+    machine, and the result comes back as a new numpy array in symkin's
+    shape and row-major order.
+
+    Parameters
+    ----------
+    f : casadi.Function
+        E.g. ``result.lambdify(backend="casadi")``.
+    shape : tuple, optional
+        The result's shape (default: the output's ``(rows, cols)``; a
+        vector result's ``(rows,)``); a Hessian's ``(n, 6, n)``, which
+        CasADi holds as ``n x 6n``, can be given back its shape here.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.backends import CasadiCall
+    >>> J = robots.planar_2r(numeric=True).jacobian(task="position")
+    >>> f = CasadiCall(J.lambdify(backend="casadi"))
+    >>> f([0.0, 0.5]).round(4).tolist()
+    [[-0.4794, -0.4794], [1.8776, 0.8776], [0.0, 0.0]]
+
+    References
+    ----------
+    Ghosal, lecture 19, eq. (19) (the Jacobian such functions compute).
+    """
+
+    def __init__(self, f, shape=None):
+        import numpy as np
+
+        ca = require("casadi")
+        if not isinstance(f, ca.Function):
+            raise TypeError(f"CasadiCall needs a casadi.Function, got {type(f).__name__}")
+        if f.n_out() != 1:
+            raise ValueError(f"CasadiCall needs a function with one output, {f.name()!r} has {f.n_out()}")
+        self.function = f
+        rows, cols = f.size_out(0)
+        if f.nnz_out(0) != rows * cols:
+            raise ValueError(f"CasadiCall needs a dense output, {f.name()!r}'s is sparse")
+        self.shape = tuple(shape) if shape is not None else (rows,) if cols == 1 else (rows, cols)
+        if int(np.prod(self.shape)) != rows * cols:
+            raise ValueError(f"shape {self.shape} does not hold the {rows} x {cols} output")
+        # CasADi writes column-major: evaluate the transpose, whose column-major order is the row-major one
+        try:
+            ins = f.sx_in()
+        except RuntimeError:                     # an MX function
+            ins = f.mx_in()
+        g = ca.Function(f.name(), ins, [f(*ins).T], f.name_in(), f.name_out())
+        self._buf, self._eval = g.buffer()
+        self._args = [np.zeros(f.numel_in(i)) for i in range(f.n_in())]
+        for i, a in enumerate(self._args):
+            self._buf.set_arg(i, memoryview(a))
+        res = np.zeros(rows * cols)
+        self._buf.set_res(0, memoryview(res))
+        self._res = res.reshape(self.shape)       # a view of the buffer
+
+    def __call__(self, *values):
+        if len(values) != len(self._args):
+            raise TypeError(f"expected {len(self._args)} argument(s) ({', '.join(self.function.name_in())}), "
+                            f"got {len(values)}")
+        try:
+            for a, v in zip(self._args, values):
+                a[...] = v
+        except (ValueError, TypeError) as exc:
+            sizes = ", ".join(f"{n!r}: {a.size}" for n, a in zip(self.function.name_in(), self._args))
+            raise ValueError(f"the arguments need {sizes} real numbers: {exc}") from None
+        self._eval()
+        return self._res.copy()                  # a copy: the buffer is reused by the next call
+
+    def __repr__(self):
+        return f"<CasadiCall {self.function.name()}({', '.join(self.function.name_in())}) -> {self.shape}>"

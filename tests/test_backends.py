@@ -218,6 +218,32 @@ def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng, monkeypatch)
     assert ca.Function("jj", [q], [ca.mtimes(fc(q).T, fc(q))]).size_out(0) == (6, 6)
 
 
+def test_casadi_call_through_casadis_buffers_equals_the_c_backend(rng):
+    from symkin.backends import CasadiCall
+
+    arm = robots.ur5(numeric=True)
+    Q, V = _batch(arm, rng, 6), rng.normal(size=(6, 6))
+    J, Jdq, H = arm.jacobian(), arm.jacobian_dot_rates(), arm.hessian()
+    fJ, fd = CasadiCall(J.lambdify(backend="casadi")), CasadiCall(Jdq.lambdify(backend="casadi"))
+    fH = CasadiCall(H.lambdify(backend="casadi"), shape=H.shape)
+    cJ, cd, cH = (r.lambdify(backend="c-or-numpy") for r in (J, Jdq, H))
+    assert fJ.shape == (6, 6) and fd.shape == (6,) and fH.shape == (6, 6, 6)
+    first = fJ(Q[0])
+    for q, v in zip(Q, V):
+        np.testing.assert_allclose(fJ(q), cJ(q), atol=TOL)
+        np.testing.assert_allclose(fd(q, v), cd(q, v), atol=TOL)
+        np.testing.assert_allclose(fH(list(q)), cH(q), atol=TOL)
+    np.testing.assert_allclose(first, cJ(Q[0]), atol=TOL)     # a later call did not overwrite an earlier result
+    with pytest.raises(TypeError, match=r"expected 2 argument\(s\) \(q, q_dot\), got 1"):
+        fd(Q[0])
+    with pytest.raises(ValueError, match="'q': 6"):
+        fJ(np.zeros(5))
+    with pytest.raises(TypeError, match="needs a casadi.Function"):
+        CasadiCall(cJ)
+    with pytest.raises(ValueError, match=r"shape \(5, 7\) does not hold the 6 x 6 output"):
+        CasadiCall(J.lambdify(backend="casadi"), shape=(5, 7))
+
+
 def test_importing_symkin_imports_no_backend_and_a_missing_one_names_its_extra(monkeypatch):
     code = "import symkin, sys; print([m for m in ('jax', 'torch', 'casadi', 'dask') if m in sys.modules])"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
