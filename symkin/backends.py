@@ -11,11 +11,17 @@ with
 * ``"torch"``: a function of ``torch`` tensors, batch-first, autograd
   through it; the result's dtype and device follow the inputs (no host
   round trips); fine inside an ``nn.Module``'s ``forward``.
+
+  For both, float64 on the CPU runs the C backend's kernel (JAX: an XLA FFI
+  custom call; PyTorch: on the tensor's own memory when no gradient is
+  needed) and everything else -- derivatives, float32, GPUs -- the
+  element-wise program :attr:`ArrayFunction.pure` (see there for why).
 * ``"casadi"``: a ``casadi.Function`` over SX symbols named after the
   coordinates (one input per argument group, ``q`` and ``q_dot`` for a
   chain's coordinates and rates), with the CSE's shared intermediates shared
   in the expression graph, for optimal control (``casadi.Opti``) or
-  CasADi's own C code generation.
+  CasADi's own C code generation; :class:`CasadiCall` calls one from
+  Python through CasADi's buffers, without its per-call conversions.
 
 Each is an optional extra -- ``pip install 'symkin[jax]'``, ``[torch]``,
 ``[casadi]`` -- imported only when asked for; a missing one raises an

@@ -76,6 +76,8 @@ def test_a_long_chains_program_and_its_rates(rng):
     want = P.lambdify()(Q)
     np.testing.assert_allclose(np.asarray(jax.jit(P.lambdify(backend="jax"))(jnp.asarray(Q))), want, atol=1e-11)
     np.testing.assert_allclose(P.lambdify(backend="torch")(torch.as_tensor(Q)).numpy(), want, atol=1e-11)
+    np.testing.assert_allclose(np.asarray(jax.jit(P.lambdify(backend="jax").pure)(jnp.asarray(Q))), want, atol=1e-11)
+    np.testing.assert_allclose(P.lambdify(backend="torch").pure(torch.as_tensor(Q)).numpy(), want, atol=1e-11)
     want = Jdq.lambdify()(Q, V)
     got = Jdq.lambdify(backend="jax")(jnp.asarray(Q), jnp.asarray(V))
     np.testing.assert_allclose(np.asarray(got), want, atol=1e-11)
