@@ -2,13 +2,17 @@
 
 Tier 2: for the catalogue's Jacobians (closed forms) and a long chain's
 program form, every backend equals the numpy backend to 1e-12 in float64
-on seeded random batches; autodiff identities (``jax.jacfwd``, ``jax.grad``
-and torch autograd of the FK position against the Jacobian's linear rows);
-jit, vmap, dtype
-and device following the input, use inside an ``nn.Module``; CasADi's
-function with named inputs, and its own generated C compiled and run
-against symkin's C backend. Importing symkin imports none of them, and a
-missing one names its extra.
+on seeded random batches, both through the C kernel (float64 on the CPU)
+and through the element-wise ``.pure`` program; autodiff identities
+(``jax.jacfwd``, ``jax.grad`` and torch autograd of the FK position against
+the Jacobian's linear rows; dJ/dq against central differences; second
+derivatives through the kernel equal those of ``.pure``); jit, nested vmap,
+``torch.func.vmap``, dtype and device following the input, use inside an
+``nn.Module``; without a C compiler the element-wise programs run.
+CasADi: the function with named inputs, :class:`CasadiCall` through
+CasADi's buffers, and CasADi's own generated C compiled and run against
+symkin's exported C and its C backend. Importing symkin imports none of
+them, and a missing one names its extra.
 """
 
 import importlib
@@ -203,7 +207,7 @@ def test_without_a_compiler_the_array_backends_run_their_element_wise_programs(r
 
 
 def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng, monkeypatch):
-    """CasADi's own C (compiled here, loaded as an external) against symkin's C backend."""
+    """CasADi's own C (compiled here, loaded as an external) against symkin's C export and C backend."""
     arm = robots.ur5(numeric=True)
     J = arm.jacobian()
     fc = J.lambdify(backend="casadi")
@@ -212,8 +216,21 @@ def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng, monkeypatch)
     lib = tmp_path / "ur5_jac.so"
     subprocess.run(["cc", "-O2", "-shared", "-fPIC", str(src), "-o", str(lib)], check=True)
     ext = ca.external(fc.name(), str(lib))
+    # symkin's own C export (symkin.codegen.write_c), compiled the same way and called through ctypes
+    import ctypes
+
+    from symkin.codegen import write_c
+
+    c_path, _ = write_c(str(tmp_path), "ur5_jacobian", [arm.coordinates], J, arm.parameters)
+    so = tmp_path / "ur5_jacobian.so"
+    subprocess.run(["cc", "-O2", "-shared", "-fPIC", c_path, "-o", str(so), "-lm"], check=True)
+    exported = ctypes.CDLL(str(so)).ur5_jacobian
+    dp = ctypes.POINTER(ctypes.c_double)
     mine = J.lambdify(backend="c")
     for q in _batch(arm, rng, 10):
+        out = np.empty(36)
+        exported(np.ascontiguousarray(q).ctypes.data_as(dp), out.ctypes.data_as(dp))
+        np.testing.assert_allclose(np.array(ext(q)), out.reshape(6, 6), atol=TOL)
         np.testing.assert_allclose(np.array(ext(q)), mine(q), atol=TOL)
     # an optimal-control use: the SX graph composes (one Gauss-Newton step towards a reachable point)
     q = ca.SX.sym("q", 6)
