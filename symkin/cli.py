@@ -303,7 +303,7 @@ def _urdf_links(path):
     """``(links, leaves)`` of a URDF that :func:`symkin.robotfile.from_urdf` has already accepted."""
     import xml.etree.ElementTree as ET
 
-    from .expressions import read_text
+    from .filetext import read_text
 
     root = ET.fromstring(read_text(path))
     links = [l.get("name") for l in root.findall("link")]

@@ -49,13 +49,11 @@ from .expressions import (
     check_name,
     expr_text,
     expr_text_any,
-    load_toml,
-    name_list,
     parse_expr,
     show_text,
     tokenize,
-    toml_string,
 )
+from .filetext import load_toml, name_list, toml_string
 
 __all__ = ["from_toml", "to_toml"]
 

@@ -76,14 +76,11 @@ from .expressions import (
     RobotFileError,
     check_name,
     expr_text,
-    load_toml,
-    name_list,
     parse_expr,
-    read_text,
     show_text,
     tokenize,
-    toml_string,
 )
+from .filetext import load_toml, name_list, read_text, toml_string
 
 __all__ = ["RobotFileError", "parse_expr", "from_toml", "to_toml", "load", "from_urdf",
            "MAX_FILE_BYTES", "MAX_EXPR_CHARS", "MAX_DEPTH", "MAX_ANGLE"]

@@ -99,7 +99,8 @@ import sympy as sp
 from .chain import Fixed, Link, Prismatic, Revolute, SerialChain, transform
 from .coords import Coordinate
 from .errors import DHError
-from .expressions import MAX_FILE_BYTES, RobotFileError, read_text
+from .expressions import MAX_FILE_BYTES, RobotFileError
+from .filetext import read_text
 from .joints import Mimic
 from .rotation import rot_x, rot_y, rot_z
 

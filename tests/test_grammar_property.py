@@ -20,7 +20,8 @@ from hypothesis import strategies as st
 import symkin
 from symkin.expressions import (FUNCTIONS, MAX_DEGREE, MAX_DEPTH, MAX_EXPR_CHARS, MAX_CONSTANT_DIGITS, MAX_NUMBER_DIGITS, MAX_NUMBER_EXPONENT,
                                 MAX_POWER, MAX_TERMS, NAME_PATTERN, RESERVED_NAMES, RobotFileError, check_name, expr_text,
-                                expr_text_any, parse_expr, toml_string)
+                                expr_text_any, parse_expr)
+from symkin.filetext import toml_string
 from symkin.mechanismfile import from_toml as mechanism_from_toml
 from symkin.mechanismfile import to_toml as mechanism_to_toml
 from symkin.parallel import ClosedLoop

@@ -26,7 +26,8 @@ import pytest
 import sympy as sp
 
 import symkin
-from symkin.expressions import FUNCTIONS, MAX_EXPR_CHARS, MAX_ROWS, RobotFileError, parse_expr, toml_string
+from symkin.expressions import FUNCTIONS, MAX_EXPR_CHARS, MAX_ROWS, RobotFileError, parse_expr
+from symkin.filetext import toml_string
 from symkin.mechanismfile import from_toml as mechanism_from_toml
 from symkin.mechanismfile import to_toml as mechanism_to_toml
 from symkin.parallel import MechanismError, four_bar, stewart_gough
