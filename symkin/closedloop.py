@@ -37,7 +37,8 @@ from .errors import MechanismError
 from .legs import as_coordinates, legs_loop, simplify_entry
 from .simplification import is_trig_zero
 from .result import MatrixResult
-from .singular import Conjunction, SingularSet, block_det, factor_pieces, split_factors
+from .determinants import block_det, factor_pieces
+from .singular import Conjunction, SingularSet, split_factors
 
 __all__ = ["ClosedLoop", "LoopVelocity", "LoopMatrix", "TypedSingularity", "SingularityAnalysis", "KINDS"]
 

@@ -47,7 +47,8 @@ import numpy as np
 import sympy as sp
 
 from .simplification import is_trig_zero
-from .singular import Singularity, SingularFamily, block_det
+from .determinants import block_det
+from .singular import Singularity, SingularFamily
 
 __all__ = ["redundant_families"]
 

@@ -53,7 +53,8 @@ from .result import FrameVector, MatrixResult
 from .rotation import as_vector3
 from .simplification import matmul
 from .simplification import simplify as _simplify
-from .singular import SingularSet, factors_of, block_det, factor_pieces, maximal_minors, split_factors
+from .determinants import block_det, factor_pieces, maximal_minors
+from .singular import SingularSet, factors_of, split_factors
 
 __all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity",
            "ROW_NAMES", "TASKS", "task_rows", "default_task", "task_determinant"]

@@ -11,8 +11,8 @@ r"""Singular sets: where a determinant (or a set of minors) vanishes.
   can never vanish, and whether the list is the whole set.
 * :func:`never_zero` — the test that drops such factors (``1 + l_2^2 s_2^2``,
   ``d_3^2 + 1``, declared-positive lengths).
-* :func:`block_det` and :func:`factor_pieces` — determinants that stay in
-  factored form, shared by serial and closed-loop analyses.
+* determinants that stay in factored form, shared by serial and
+  closed-loop analyses, are in :mod:`symkin.determinants`.
 
 References
 ----------
@@ -31,17 +31,14 @@ Examples
 from __future__ import annotations
 
 import functools
-import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import sympy as sp
 
-from .simplification import simplify as _simplify
-
 __all__ = ["Singularity", "Conjunction", "SingularFamily", "SingularSet", "singular_conditions", "split_factors",
-           "never_zero", "block_det", "maximal_minors", "factor_pieces", "factors_of"]
+           "never_zero", "factors_of"]
 
 #: Tolerance of :meth:`Singularity.holds`: ``|f| ≤ tol · max(‖∇f‖, Σ|terms|)``.
 HOLD_TOL = 1e-8
@@ -394,141 +391,6 @@ def singular_conditions(det, angles=None) -> tuple[Singularity, ...]:
     ['l_1 = 0', 'l_2 = 0', 'sin(theta_2) = 0  (theta_2 = 0, pi)']
     """
     return split_factors(det, angles)[0]
-
-
-# ---------------------------------------------------------------------------
-# Determinants in factored form
-# ---------------------------------------------------------------------------
-
-def block_det(A):
-    """Determinant that keeps products unexpanded where the structure allows.
-
-    A zero block (a wrist centre makes J block-triangular) splits the matrix;
-    otherwise cofactor expansion along the sparsest row or column, so that a
-    row with one non-zero entry contributes that entry as a *factor*. The
-    result factors cheaply and cleanly (``a_2 (a_3 s_3 + d_4 c_3)(...)``).
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from symkin.singular import block_det
-    >>> a, b, c = sp.symbols("a b c")
-    >>> block_det(sp.Matrix([[a, 0], [c, b]]))
-    a*b
-    """
-    A = sp.Matrix(A)
-    n = A.rows
-    if n >= 4 and n % 2 == 0:
-        h = n // 2
-        if A[:h, h:].is_zero_matrix or A[h:, :h].is_zero_matrix:
-            return block_det(A[:h, :h]) * block_det(A[h:, h:])
-    return _sparse_det(A)
-
-
-def _sparse_det(A):
-    n = A.rows
-    if n == 0:
-        return sp.S.One
-    if n == 1:
-        return A[0, 0]
-    if n == 2:
-        return _simplify(A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0], group=None)
-    zeros_r = [sum(1 for e in A.row(i) if e == 0) for i in range(n)]
-    zeros_c = [sum(1 for e in A.col(j) if e == 0) for j in range(n)]
-    if max(zeros_c) > max(zeros_r):
-        return _sparse_det(A.T)
-    i = max(range(n), key=lambda r: zeros_r[r])
-    terms = []
-    for j in range(n):
-        if A[i, j] == 0:
-            continue
-        minor = A.extract([r for r in range(n) if r != i], [c for c in range(n) if c != j])
-        terms.append((-1) ** (i + j) * A[i, j] * _sparse_det(minor))
-    if not terms:
-        return sp.S.Zero
-    if len(terms) == 1:
-        return terms[0]
-    return _simplify(sp.Add(*terms), group=None)
-
-
-def maximal_minors(A) -> tuple:
-    """All maximal minors of a wide matrix (m × n, n ≥ m), columns in lexicographic order.
-
-    One cofactor expansion shared by all of them: every sub-determinant is
-    keyed by its row and column sets and computed once (the seven 6 × 6
-    minors of a 7-axis arm share most of their 5 × 5 and smaller ones).
-    Expansion is along the sparsest row or column, sums are simplified as
-    they are built, as in :func:`block_det`.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from symkin.singular import maximal_minors
-    >>> a, b = sp.symbols("a b")
-    >>> maximal_minors(sp.Matrix([[1, a, 0], [0, b, 1]]))
-    (b, 1, a)
-    """
-    A = sp.Matrix(A)
-    m, n = A.shape
-    if n < m:
-        raise ValueError(f"maximal_minors needs at least as many columns as rows, got {m}x{n}")
-    zero = [[A[i, j] == 0 for j in range(n)] for i in range(m)]
-    memo: dict = {}
-
-    def det(rows, cols):
-        key = (rows, cols)
-        if key in memo:
-            return memo[key]
-        k = len(rows)
-        if k == 1:
-            out = A[rows[0], cols[0]]
-        elif k == 2:
-            (r0, r1), (c0, c1) = rows, cols
-            out = _simplify(A[r0, c0] * A[r1, c1] - A[r0, c1] * A[r1, c0], group=None)
-        else:
-            zr = [sum(zero[i][j] for j in cols) for i in rows]
-            zc = [sum(zero[i][j] for i in rows) for j in cols]
-            terms = []
-            if max(zc) > max(zr):
-                b = zc.index(max(zc))
-                j = cols[b]
-                rest = cols[:b] + cols[b + 1:]
-                for a, i in enumerate(rows):
-                    if not zero[i][j]:
-                        terms.append((-1) ** (a + b) * A[i, j] * det(rows[:a] + rows[a + 1:], rest))
-            else:
-                a = zr.index(max(zr))
-                i = rows[a]
-                rest = rows[:a] + rows[a + 1:]
-                for b, j in enumerate(cols):
-                    if not zero[i][j]:
-                        terms.append((-1) ** (a + b) * A[i, j] * det(rest, cols[:b] + cols[b + 1:]))
-            terms = [t for t in terms if t != 0]
-            out = sp.S.Zero if not terms else terms[0] if len(terms) == 1 else _simplify(sp.Add(*terms), group=None)
-        memo[key] = out
-        return out
-
-    rows = tuple(range(m))
-    return tuple(det(rows, cols) for cols in itertools.combinations(range(n), m))
-
-
-def factor_pieces(d):
-    """Factor a product of compact pieces piece by piece (never expand it).
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from symkin.singular import factor_pieces
-    >>> x, y = sp.symbols("x y")
-    >>> factor_pieces((x**2 - y**2) * (2*x + 2))
-    2*(x + 1)*(x - y)*(x + y)
-    """
-    d = sp.sympify(d)
-    if isinstance(d, sp.Mul):
-        return sp.Mul(*[factor_pieces(f) for f in d.args])
-    if isinstance(d, sp.Pow):
-        return factor_pieces(d.base) ** d.exp
-    return sp.factor(_simplify(d, group=None))
 
 
 # ---------------------------------------------------------------------------
