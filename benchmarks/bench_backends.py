@@ -148,7 +148,11 @@ def batch(arm, fns, n, rounds):
     for name, got in (("numpy", fns["numpy"](Q)), ("jax", np.asarray(fns["jax"](Qj))),
                       ("torch", fns["torch"](Qt).numpy()), ("jax pure", np.asarray(fns["jax pure"](Qj))),
                       ("torch pure", fns["torch pure"](Qt).numpy())):
-        assert np.abs(got - want).max() < 1e-12, name
+        diff = np.abs(got - want)
+        if not diff.max() < 1e-12:      # say where, so that a rare failure can be diagnosed
+            i = np.unravel_index(np.nanargmax(diff), diff.shape)
+            raise SystemExit(f"{name} differs from the C backend by {diff.max():.3e} at {i} (got {got[i]!r}, "
+                             f"C {want[i]!r}, q = {Q[i[0]].tolist()}); {int((diff > 1e-12).sum())} entries off")
     cmap = fns["casadi"].map(n, "thread", 2)
     t = interleave({
         "symkin C": lambda: fns["c"](Q),
@@ -166,11 +170,9 @@ def batch(arm, fns, n, rounds):
 
 
 def sweep_table(points):
-    import resource
-
     import distributed
 
-    from symkin.sweep import sweep
+    from symkin.sweep import memory_mb, sweep
 
     puma = symkin.robots.puma560(numeric=True)
     det = puma.jacobian().det()
@@ -189,7 +191,7 @@ def sweep_table(points):
         t0 = time.perf_counter()
         r = sweep(f, grid, fixed=fixed, measure=lambda v, q: np.abs(v), below=1e-6, chunk=1 << 20, client=client)
         dt = time.perf_counter() - t0
-        peak = max(client.run(lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss).values()) / 1024
+        peak = max(p for _, p in client.run(memory_mb).values())
         rates[workers] = r.count / dt
         print(f"  {workers} worker(s): {dt:6.2f} s, {rates[workers] / 1e6:6.1f} M configurations/s, "
               f"peak worker RSS {peak:.0f} MB; min {r.min:.2e} at {np.round(r.argmin[1:3], 3)}, "

@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["SweepResult", "sweep"]
+__all__ = ["SweepResult", "sweep", "memory_mb"]
 
 
 @dataclass
@@ -166,8 +166,8 @@ def sweep(f: Callable, grid: Sequence, *, measure: Callable | None = None, fixed
     total = int(np.prod(shape, dtype=object))
     measure = measure or (lambda values, q: values)
     edges = np.asarray(bins, dtype=float) if bins is not None else np.zeros(0)
-    # one task per chunk, given only its first index: the indices themselves are made inside the task, so
-    # no chunk-sized array ever waits in a worker's memory for its task to run
+    # one task per chunk, given only its first index: each task makes its own indices, so the graph holds no
+    # index arrays and a chunk is one task, not an arange task and its consumer
     starts = da.arange(0, total, int(chunk), chunks=1, dtype=np.int64)
     recs = starts.map_blocks(_block, f, measure, axes, shape, fixed, below, edges, int(chunk), total,
                              dtype=np.dtype([("count", "i8"), ("min", "f8"), ("max", "f8"), ("imin", "i8"),
@@ -184,3 +184,38 @@ def sweep(f: Callable, grid: Sequence, *, measure: Callable | None = None, fixed
                        below=int(out["below"].sum()) if below is not None else None,
                        histogram=(out["hist"].sum(axis=0), edges) if len(edges) > 1 else None,
                        chunks=len(out))
+
+
+def memory_mb() -> tuple[float, float]:
+    """This process's resident memory now and at its peak, in MB (e.g. ``client.run(memory_mb)`` on Dask workers).
+
+    The peak is Linux's ``VmHWM``, the high-water mark of this process's
+    own memory. ``resource.getrusage``'s ``ru_maxrss`` is not used there:
+    it carries over the parent's size from before ``exec``, so a worker
+    started from a large process (one with PyTorch and JAX loaded) reports
+    the parent's size. Elsewhere ``ru_maxrss`` is what there is.
+
+    Examples
+    --------
+    >>> from symkin.sweep import memory_mb
+    >>> now, peak = memory_mb()
+    >>> 0 < now <= peak
+    True
+    """
+    try:
+        with open("/proc/self/status", encoding="ascii") as fh:
+            fields = dict(line.split(":", 1) for line in fh if ":" in line)
+        return int(fields["VmRSS"].split()[0]) / 1024, int(fields["VmHWM"].split()[0]) / 1024
+    except (OSError, KeyError, ValueError):
+        import resource
+        import sys
+
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / (2**20 if sys.platform == "darwin" else 1024)
+        try:
+            import psutil
+
+            now = psutil.Process().memory_info().rss / 2**20
+        except ImportError:
+            now = peak
+        return now, peak
+
