@@ -47,7 +47,9 @@ from __future__ import annotations
 
 import importlib
 import math
+import threading
 
+import numpy as np
 import sympy as sp
 from sympy.printing.pycode import pycode
 
@@ -84,14 +86,14 @@ def _namespace(backend):
                                  "atan2": "arctan2"}.get(name, name)) for name in _FUNCS}
         ns.update(_stack=lambda xs: xp.stack(xs, axis=-1), _asarray=xp.asarray,
                   _broadcast=lambda ps: xp.broadcast_arrays(*ps), _cat=lambda ps: xp.concatenate(ps, axis=-1),
-                  _copysign=xp.copysign)
+                  _copysign=xp.copysign, _zeros_like=xp.zeros_like)
         return ns
     torch = require("torch")
     ns = {name: getattr(torch, name) for name in _FUNCS if name not in ("asin", "acos", "atan")}
     ns.update(asin=torch.asin, acos=torch.acos, atan=torch.atan, _stack=lambda xs: torch.stack(xs, dim=-1),
               _stack0=lambda xs: torch.stack(xs, dim=0),
               _asarray=torch.as_tensor, _broadcast=lambda ps: torch.broadcast_tensors(*ps),
-              _cat=lambda ps: torch.cat(ps, dim=-1), _copysign=torch.copysign)
+              _cat=lambda ps: torch.cat(ps, dim=-1), _copysign=torch.copysign, _zeros_like=torch.zeros_like)
     return ns
 
 
@@ -106,11 +108,13 @@ def _source(fn, backend) -> str:
     reps, reduced = fn.cse
     sub = {s: sp.Symbol(f"_x{i}") for i, s in enumerate(fn.symbols)}
     lines = ["def f(x):"]
+    # _z carries the batch shape to constant entries (zeros, not x * 0, so that a NaN input leaves them as
+    # the numpy and C backends do)
     if backend == "torch":
-        lines += ["    _c = x.movedim(-1, 0).contiguous()", "    _z = _c[0] * 0"]
+        lines += ["    _c = x.movedim(-1, 0).contiguous()", "    _z = _zeros_like(_c[0])"]
         lines += [f"    _x{i} = _c[{i}]" for i in range(len(fn.symbols))]
     else:
-        lines += ["    _z = x[..., 0] * 0"]
+        lines += ["    _z = _zeros_like(x[..., 0])"]
         lines += [f"    _x{i} = x[..., {i}]" for i in range(len(fn.symbols))]
     for s, e in reps:
         lines.append(f"    {s} = {_code(e.xreplace(sub))}")
@@ -151,10 +155,12 @@ class ArrayFunction:
         where :attr:`kernel` is ``"array"``.
     kernel : str
         ``"c"``: float64 inputs on the CPU run symkin's compiled C kernel
-        (the C backend's, JAX through XLA's foreign function interface as
-        jaxlib calls LAPACK, PyTorch on the tensors' own memory); everything
+        (the C backend's; for JAX through XLA's foreign function interface,
+        as jaxlib calls LAPACK; for PyTorch reading the tensor's memory,
+        copied only when not contiguous, into a new tensor); everything
         else runs :attr:`pure`. ``"array"``: always :attr:`pure` (no C
-        compiler, or ``kernel="array"`` asked for).
+        compiler, a JAX or PyTorch too old for it, or ``kernel="array"``
+        asked for; see :meth:`without_kernel`).
     kernel_reason : str or None
         Why :attr:`kernel` is ``"array"``.
 
@@ -166,7 +172,13 @@ class ArrayFunction:
     6-35x slower than the C backend on CPU batches. Derivatives never go
     through the kernel: JAX differentiates :attr:`pure` (a ``custom_jvp``
     whose tangent is :attr:`pure`'s), and a PyTorch tensor that needs a
-    gradient takes :attr:`pure`, so autodiff of any order is exact.
+    gradient, carries a forward-mode tangent, or is being traced
+    (``torch.jit.trace``, ``torch.compile``, ``torch.func``) takes
+    :attr:`pure`, so autodiff of any order is exact.
+
+    ``jax.export`` refuses the kernel's custom call, and a batch-sharded
+    input reaches it gathered (the result comes back replicated): use
+    :meth:`without_kernel` for both.
     """
 
     def __init__(self, fn, backend, kernel: str = "auto"):
@@ -182,6 +194,7 @@ class ArrayFunction:
         exec(compile(self.source, f"<symkin {backend} function>", "exec"), ns)  # noqa: S102 -- generated above
         self.pure = ns["f"]
         self._ns = ns
+        self._fn = fn
         self._f, self.kernel, self.kernel_reason = self.pure, "array", "kernel='array' was asked for"
         if kernel != "array":
             from .cbuild import CompileError
@@ -193,6 +206,20 @@ class ArrayFunction:
                 if kernel == "c":
                     raise
                 self.kernel_reason = str(exc)
+            except (AttributeError, ImportError) as exc:   # a JAX or PyTorch without the APIs the kernel needs
+                if kernel == "c":
+                    raise
+                self.kernel_reason = f"this {backend} lacks what the C kernel needs ({exc})"
+
+    def without_kernel(self) -> "ArrayFunction":
+        """The same function with :attr:`kernel` ``"array"``: only element-wise array operations.
+
+        What ``jax.export`` needs (it refuses custom calls without a
+        compatibility guarantee, such as the kernel's) and what keeps a
+        batch-sharded input sharded (XLA gathers the kernel's input onto
+        every device).
+        """
+        return ArrayFunction(self._fn, self.backend, kernel="array")
 
     def __call__(self, *values):
         if len(values) != len(self.spec):
@@ -250,6 +277,7 @@ def array_function(fn, backend, kernel: str = "auto"):
 
 
 _XLA_TARGETS: set = set()
+_XLA_LOCK = threading.Lock()
 
 
 def _jax_with_c(fn, pure):
@@ -266,9 +294,10 @@ def _jax_with_c(fn, pure):
 
     module, _ = _build_c(fn, xla_ffi=jaxlib.__version__, include_dirs=[jax.ffi.include_dir()])
     name = module.__name__                       # a hash of the source: one target per kernel and jaxlib
-    if name not in _XLA_TARGETS:
-        jax.ffi.register_ffi_target(name, module.xla_handler(), platform="cpu")
-        _XLA_TARGETS.add(name)
+    with _XLA_LOCK:
+        if name not in _XLA_TARGETS:
+            jax.ffi.register_ffi_target(name, module.xla_handler(), platform="cpu")
+            _XLA_TARGETS.add(name)
     shape = tuple(fn.shape)
 
     def cpu(x):
@@ -286,12 +315,12 @@ def _jax_with_c(fn, pure):
         (x,), (t,) = primals, tangents
         return f(x), jax.jvp(pure, (x,), (t,))[1]
 
+    f.xla_target = name
     return f
 
 
 def _torch_with_c(fn, pure):
     """``pure``, but a float64 CPU tensor that needs no gradient goes through the C kernel in place."""
-    import numpy as np
     import torch
 
     from .numeric import NumericFunction
@@ -301,11 +330,14 @@ def _torch_with_c(fn, pure):
     kernel = NumericFunction(*recipe)._kernel    # raises CompileError without a compiler
     shape = tuple(fn.shape)
     wrapped = getattr(getattr(torch._C, "_functorch", None), "is_functorch_wrapped_tensor", lambda t: False)
+    forward_ad = torch.autograd.forward_ad
+    is_compiling, is_tracing = torch.compiler.is_compiling, torch.jit.is_tracing
 
     def f(x):
-        if (type(x) is torch.Tensor and x.dtype is torch.float64 and x.device.type == "cpu"
-                and not (x.requires_grad and torch.is_grad_enabled()) and not wrapped(x)
-                and not torch.compiler.is_compiling()):
+        # tracing first: under torch.compile and torch.jit.trace nothing below may run (nor be recorded)
+        if (not is_compiling() and not is_tracing() and type(x) is torch.Tensor and x.dtype is torch.float64
+                and x.device.type == "cpu" and not (x.requires_grad and torch.is_grad_enabled())
+                and getattr(forward_ad, "_current_level", -1) < 0 and not wrapped(x)):
             try:
                 xn = np.require(x.detach().numpy(), np.float64, "CA")
             except RuntimeError:                 # e.g. a tensor with its negative bit set
@@ -412,17 +444,26 @@ class CasadiCall:
     from ``DM`` on every call (about 16-25 µs). This evaluates through
     CasADi's own fixed buffers (``Function.buffer()``, CasADi >= 3.6): the
     arguments are copied into them, the function runs in CasADi's virtual
-    machine, and the result comes back as a new numpy array in symkin's
-    shape and row-major order.
+    machine, and the result comes back as a new numpy array in row-major
+    order. One instance reuses its buffers: call it from one thread at a
+    time (make one per thread).
 
     Parameters
     ----------
     f : casadi.Function
-        E.g. ``result.lambdify(backend="casadi")``.
+        With dense vector (or scalar) inputs and one dense output, e.g.
+        ``result.lambdify(backend="casadi")``.
     shape : tuple, optional
         The result's shape (default: the output's ``(rows, cols)``; a
-        vector result's ``(rows,)``); a Hessian's ``(n, 6, n)``, which
-        CasADi holds as ``n x 6n``, can be given back its shape here.
+        column's ``(rows,)``, a 1 x 1 output's ``()``); a Hessian's
+        ``(n, 6, n)``, which CasADi holds as ``n x 6n``, needs it given.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For something other than a ``casadi.Function``, sparse or matrix
+        inputs, several or sparse outputs, a shape that does not hold the
+        output; at call time, arguments of the wrong count, size or type.
 
     Examples
     --------
@@ -435,22 +476,26 @@ class CasadiCall:
 
     References
     ----------
-    Ghosal, lecture 19, eq. (19) (the Jacobian such functions compute).
+    Ghosal, lecture 19, eqs. 13–18 (the velocities a Jacobian's columns hold).
     """
 
     def __init__(self, f, shape=None):
-        import numpy as np
-
         ca = require("casadi")
         if not isinstance(f, ca.Function):
             raise TypeError(f"CasadiCall needs a casadi.Function, got {type(f).__name__}")
         if f.n_out() != 1:
             raise ValueError(f"CasadiCall needs a function with one output, {f.name()!r} has {f.n_out()}")
         self.function = f
+        for i, name in enumerate(f.name_in()):
+            r, c = f.size_in(i)
+            if c != 1 and r != 1 or f.nnz_in(i) != r * c:
+                raise ValueError(f"CasadiCall needs dense vector inputs; {f.name()}'s {name!r} is "
+                                 f"{'sparse ' if f.nnz_in(i) != r * c else ''}{r} x {c}")
         rows, cols = f.size_out(0)
         if f.nnz_out(0) != rows * cols:
             raise ValueError(f"CasadiCall needs a dense output, {f.name()!r}'s is sparse")
-        self.shape = tuple(shape) if shape is not None else (rows,) if cols == 1 else (rows, cols)
+        default = () if rows == cols == 1 else (rows,) if cols == 1 else (rows, cols)
+        self.shape = tuple(shape) if shape is not None else default
         if int(np.prod(self.shape)) != rows * cols:
             raise ValueError(f"shape {self.shape} does not hold the {rows} x {cols} output")
         # CasADi writes column-major: evaluate the transpose, whose column-major order is the row-major one
@@ -458,7 +503,7 @@ class CasadiCall:
             ins = f.sx_in()
         except RuntimeError:                     # an MX function
             ins = f.mx_in()
-        g = ca.Function(f.name(), ins, [f(*ins).T], f.name_in(), f.name_out())
+        g = ca.Function(f.name(), ins, [f.call(ins)[0].T], f.name_in(), f.name_out())
         self._buf, self._eval = g.buffer()
         self._args = [np.zeros(f.numel_in(i)) for i in range(f.n_in())]
         for i, a in enumerate(self._args):
@@ -471,14 +516,22 @@ class CasadiCall:
         if len(values) != len(self._args):
             raise TypeError(f"expected {len(self._args)} argument(s) ({', '.join(self.function.name_in())}), "
                             f"got {len(values)}")
-        try:
-            for a, v in zip(self._args, values):
-                a[...] = v
-        except (ValueError, TypeError) as exc:
-            sizes = ", ".join(f"{n!r}: {a.size}" for n, a in zip(self.function.name_in(), self._args))
-            raise ValueError(f"the arguments need {sizes} real numbers: {exc}") from None
+        for a, v in zip(self._args, values):
+            if v.__class__ is not np.ndarray or v.dtype != np.float64 or v.shape != a.shape:
+                v = self._checked(a, v)
+            a[...] = v
         self._eval()
         return self._res.copy()                  # a copy: the buffer is reused by the next call
+
+    def _checked(self, a, v):
+        """``v`` as ``a.size`` real numbers, or an error naming the argument."""
+        from .numeric import _as_real_array
+
+        name = self.function.name_in()[next(i for i, b in enumerate(self._args) if b is a)]
+        w = _as_real_array(v, name)
+        if w.size != a.size or (w.ndim > 1 and max(w.shape) != w.size):
+            raise ValueError(f"argument {name!r} needs {a.size} numbers (a vector), got shape {w.shape}")
+        return w.reshape(a.shape)
 
     def __repr__(self):
         return f"<CasadiCall {self.function.name()}({', '.join(self.function.name_in())}) -> {self.shape}>"

@@ -136,22 +136,45 @@ static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
    The Python side only ever calls it with those (symkin.backends). */
 #include "xla/ffi/api/c_api.h"
 
+static XLA_FFI_Error *xla_error(const XLA_FFI_Api *api, const char *message) {{
+    XLA_FFI_Error_Create_Args e = {{XLA_FFI_Error_Create_Args_STRUCT_SIZE, NULL, message,
+                                   XLA_FFI_Error_Code_INVALID_ARGUMENT}};
+    return api->XLA_FFI_Error_Create(&e);
+}}
+
 static XLA_FFI_Error *xla_handler(XLA_FFI_CallFrame *frame) {{
+    if (frame->struct_size < XLA_FFI_CallFrame_STRUCT_SIZE)
+        return xla_error(frame->api, "symkin kernel: XLA's call frame is older than the headers it was built with");
     if (frame->extension_start != NULL && frame->extension_start->type == XLA_FFI_Extension_Metadata) {{
-        XLA_FFI_Metadata *m = ((XLA_FFI_Metadata_Extension *)frame->extension_start)->metadata;
+        XLA_FFI_Metadata_Extension *ext = (XLA_FFI_Metadata_Extension *)frame->extension_start;
+        if (ext->extension_base.struct_size < XLA_FFI_Metadata_Extension_STRUCT_SIZE
+                || ext->metadata->struct_size < XLA_FFI_Metadata_STRUCT_SIZE)
+            return xla_error(frame->api, "symkin kernel: XLA's metadata query is older than the headers");
+        XLA_FFI_Metadata *m = ext->metadata;
         m->api_version.struct_size = XLA_FFI_Api_Version_STRUCT_SIZE;
         m->api_version.extension_start = NULL;
         m->api_version.major_version = XLA_FFI_API_MAJOR;
         m->api_version.minor_version = XLA_FFI_API_MINOR;
         m->traits = 0;
+        m->state_type_id.type_id = 0;
         return NULL;
     }}
-    if (frame->stage != XLA_FFI_ExecutionStage_EXECUTE || frame->args.size != 1 || frame->rets.size != 1)
-        return NULL;
+    if (frame->stage != XLA_FFI_ExecutionStage_EXECUTE)
+        return xla_error(frame->api, "symkin kernel: called outside the execute stage");
+    if (frame->args.size != 1 || frame->rets.size != 1 || frame->args.types[0] != XLA_FFI_ArgType_BUFFER
+            || frame->rets.types[0] != XLA_FFI_RetType_BUFFER)
+        return xla_error(frame->api, "symkin kernel: expects one array argument and one array result");
     const XLA_FFI_Buffer *x = (const XLA_FFI_Buffer *)frame->args.args[0];
     XLA_FFI_Buffer *y = (XLA_FFI_Buffer *)frame->rets.rets[0];
-    Py_ssize_t n = 1;
+    if (x->dtype != XLA_FFI_DataType_F64 || y->dtype != XLA_FFI_DataType_F64)
+        return xla_error(frame->api, "symkin kernel: argument and result must be float64");
+    if (x->rank < 1 || x->dims[x->rank - 1] != N_IN)
+        return xla_error(frame->api, "symkin kernel: the argument's last axis must hold the inputs");
+    Py_ssize_t n = 1, m = 1;
     for (int64_t i = 0; i + 1 < x->rank; i++) n *= (Py_ssize_t)x->dims[i];
+    for (int64_t i = 0; i < y->rank; i++) m *= (Py_ssize_t)y->dims[i];
+    if (m != n * N_OUT)
+        return xla_error(frame->api, "symkin kernel: the result's size does not match the argument's batch");
     run((const double *)x->data, (double *)y->data, n);
     return NULL;
 }}

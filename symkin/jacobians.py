@@ -421,7 +421,7 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
 def _gram_redundant(minors):
     """``det(A Aᵀ) = Σ m_k²`` (Cauchy–Binet), with the factors common to all minors pulled out.
 
-    The minors are products of irreducible factors (:func:`factor_pieces`),
+    The minors are products of irreducible factors (:func:`symkin.determinants.factor_pieces`),
     so the common part is read off their factor lists without factoring again.
     """
     def key(f):

@@ -349,7 +349,8 @@ def _as_real_array(v, name):
     return a.astype(np.float64, copy=False)
 
 
-def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) -> NumericFunction:
+def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None, kernel: str = "auto"
+             ) -> NumericFunction:
     """Turn a symbolic result into a fast, broadcasting numeric function.
 
     Parameters
@@ -368,6 +369,11 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) 
     params : mapping, optional
         Values for parameters (link lengths), substituted before code
         generation; keys are symbols or their names.
+    kernel : {"auto", "c", "array"}
+        For ``"jax"`` and ``"torch"``: whether float64 on the CPU runs the C
+        kernel (``"auto"``: where it compiles) or always the element-wise
+        program (``"array"``: what ``jax.export`` and sharded inputs need);
+        see :class:`symkin.backends.ArrayFunction`.
 
     Returns
     -------
@@ -421,7 +427,7 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None) 
     if other is not None:
         from .backends import array_function
 
-        return array_function(fn, other)
+        return array_function(fn, other, kernel)
     return fn
 
 

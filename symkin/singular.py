@@ -37,6 +37,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .determinants import block_det, factor_pieces, maximal_minors  # noqa: F401 (moved there; importable here)
+
 __all__ = ["Singularity", "Conjunction", "SingularFamily", "SingularSet", "singular_conditions", "split_factors",
            "never_zero", "factors_of"]
 
@@ -305,7 +307,7 @@ def _canonical_factor(f: sp.Expr) -> sp.Expr:
 
 
 def factors_of(d):
-    """``[(factor, power)]`` of a product already factored piece by piece (see :func:`factor_pieces`).
+    """``[(factor, power)]`` of a product already factored piece by piece (see :func:`symkin.determinants.factor_pieces`).
 
     Examples
     --------
@@ -335,7 +337,7 @@ def split_factors(det, angles=None, factored: bool = False) -> tuple[tuple, tupl
         of them only. Defaults to every free symbol.
     factored : bool
         ``det`` is already a product of irreducible factors (the output of
-        :func:`factor_pieces`): read them off instead of factoring again.
+        :func:`symkin.determinants.factor_pieces`): read them off instead of factoring again.
 
     Examples
     --------

@@ -218,4 +218,3 @@ def memory_mb() -> tuple[float, float]:
         except ImportError:
             now = peak
         return now, peak
-

@@ -18,6 +18,7 @@ them, and a missing one names its extra.
 import importlib
 import subprocess
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -183,6 +184,67 @@ def test_the_cpu_kernels_keep_every_transformation_and_derivative(rng):
     np.testing.assert_allclose(ft(strided).numpy(), fc(Q), atol=TOL)
 
 
+def test_the_kernels_step_aside_for_tracing_forward_mode_and_export(rng):
+    """torch.jit.trace, torch.compile(fullgraph) and forward-mode AD see .pure; without_kernel exports."""
+    if not c_available():
+        pytest.skip("no C compiler")
+    import torch.autograd.forward_ad as fwAD
+    from jax import export
+
+    import symkin
+
+    arm = robots.ur5(numeric=True)
+    J = arm.jacobian()
+    ft, fj, fc = J.lambdify(backend="torch"), J.lambdify(backend="jax"), J.lambdify(backend="c")
+    q = _batch(arm, rng, 2)
+    with fwAD.dual_level():
+        tangent = fwAD.unpack_dual(ft(fwAD.make_dual(torch.as_tensor(q[0]), torch.ones(6, dtype=torch.float64)))).tangent
+    h = 1e-6
+    want = (fc(q[0] + h) - fc(q[0] - h)) / (2 * h)          # the derivative along (1, ..., 1)
+    assert tangent is not None
+    np.testing.assert_allclose(tangent.numpy(), want, atol=1e-8)
+    with warnings.catch_warnings():   # the tracer's notes that the argument checks are recorded as constants
+        warnings.simplefilter("ignore")
+        traced = torch.jit.trace(lambda x: ft(x), torch.as_tensor(q[0]))   # not a recorded constant
+        compiled = torch.compile(lambda x: ft(x), fullgraph=True)
+        np.testing.assert_allclose(traced(torch.as_tensor(q[1])).numpy(), fc(q[1]), atol=TOL)
+        np.testing.assert_allclose(compiled(torch.as_tensor(q)).numpy(), fc(q), atol=TOL)
+    # NaN in, constant entries unchanged, in the kernel and in .pure alike (as the numpy and C backends)
+    bad = q[0].copy()
+    bad[0] = np.nan
+    for got in (np.asarray(fj(jnp.asarray(bad))), np.asarray(fj.pure(jnp.asarray(bad))),
+                ft.pure(torch.as_tensor(bad)).numpy()):
+        np.testing.assert_array_equal(np.isnan(got), np.isnan(fc(bad)))
+    # jax.export refuses the kernel's custom call; without_kernel() and kernel="array" export
+    spec = jax.ShapeDtypeStruct((5, 6), jnp.float64)
+    with pytest.raises(ValueError, match="custom calls"):
+        export.export(jax.jit(fj))(spec)
+    for plain in (fj.without_kernel(), symkin.lambdify([arm.coordinates], J, backend="jax", kernel="array")):
+        assert plain.kernel == "array"
+        exported = export.export(jax.jit(plain))(spec)
+        np.testing.assert_allclose(np.asarray(exported.call(jnp.asarray(q[[0, 1, 0, 1, 0]]))),
+                                   fc(q[[0, 1, 0, 1, 0]]), atol=TOL)
+
+
+def test_the_xla_handler_refuses_what_it_was_not_built_for():
+    if not c_available():
+        pytest.skip("no C compiler")
+    fj = robots.ur5(numeric=True).jacobian().lambdify(backend="jax")
+    name = fj._f.xla_target
+    call = lambda arg, out: jax.ffi.ffi_call(name, out)(arg)  # noqa: E731
+    f64 = jnp.float64
+    np.testing.assert_array_equal(np.asarray(call(jnp.zeros((2, 6)), jax.ShapeDtypeStruct((2, 6, 6), f64))),
+                                  np.asarray(fj(jnp.zeros((2, 6)))))
+    for arg, out, msg in ((jnp.zeros((2, 5)), jax.ShapeDtypeStruct((2, 6, 6), f64), "last axis"),
+                          (jnp.zeros((2, 6), jnp.float32), jax.ShapeDtypeStruct((2, 6, 6), f64), "float64"),
+                          (jnp.zeros(()), jax.ShapeDtypeStruct((6, 6), f64), "last axis"),
+                          (jnp.zeros((2, 6)), jax.ShapeDtypeStruct((1, 6, 6), f64), "size")):
+        with pytest.raises(Exception, match=msg):
+            np.asarray(call(arg, out))
+    with pytest.raises(Exception, match="one array argument"):
+        np.asarray(jax.ffi.ffi_call(name, jax.ShapeDtypeStruct((2, 6, 6), f64))(jnp.zeros((2, 6)), jnp.zeros(3)))
+
+
 def test_without_a_compiler_the_array_backends_run_their_element_wise_programs(rng, tmp_path, monkeypatch):
     from symkin.backends import array_function
     from symkin.cbuild import CompileError
@@ -255,12 +317,28 @@ def test_casadi_call_through_casadis_buffers_equals_the_c_backend(rng):
     np.testing.assert_allclose(first, cJ(Q[0]), atol=TOL)     # a later call did not overwrite an earlier result
     with pytest.raises(TypeError, match=r"expected 2 argument\(s\) \(q, q_dot\), got 1"):
         fd(Q[0])
-    with pytest.raises(ValueError, match="'q': 6"):
+    with pytest.raises(ValueError, match=r"'q' needs 6 numbers \(a vector\), got shape \(5,\)"):
         fJ(np.zeros(5))
     with pytest.raises(TypeError, match="needs a casadi.Function"):
         CasadiCall(cJ)
     with pytest.raises(ValueError, match=r"shape \(5, 7\) does not hold the 6 x 6 output"):
         CasadiCall(J.lambdify(backend="casadi"), shape=(5, 7))
+    # arguments are checked (a scalar, None, complex, a matrix are refused); a DM or a column is a vector
+    for bad, err, msg in ((0.5, ValueError, r"'q' needs 6 numbers \(a vector\), got shape \(\)"),
+                          (None, TypeError, "must be real numbers"), (np.ones(6) * 1j, TypeError, "complex"),
+                          (np.zeros((2, 3)), ValueError, r"got shape \(2, 3\)")):
+        with pytest.raises(err, match=msg):
+            fJ(bad)
+    np.testing.assert_allclose(fJ(ca.DM(Q[0])), cJ(Q[0]), atol=TOL)
+    np.testing.assert_allclose(fJ(Q[0].reshape(6, 1)), cJ(Q[0]), atol=TOL)
+    # a general casadi.Function: matrix or sparse inputs are refused, a scalar output has shape ()
+    with pytest.raises(ValueError, match="dense vector inputs.*2 x 2"):
+        x = ca.SX.sym("x", 2, 2)
+        CasadiCall(ca.Function("m", [x], [x[0, 1]]))
+    s = ca.SX.sym("s")
+    twice = CasadiCall(ca.Function("twice", [s], [2 * s]))
+    assert twice(3.0) == 6.0 and twice(3.0).shape == ()
+    assert CasadiCall(ca.Function("c", [], [ca.DM([1.0, 2.0])]))().tolist() == [1.0, 2.0]
 
 
 def test_importing_symkin_imports_no_backend_and_a_missing_one_names_its_extra(monkeypatch):
