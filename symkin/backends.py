@@ -13,7 +13,7 @@ with
   round trips); fine inside an ``nn.Module``'s ``forward``.
 
   For both, float64 on the CPU runs the C backend's kernel (JAX: an XLA FFI
-  custom call; PyTorch: on the tensor's own memory when no gradient is
+  custom call; PyTorch: reading the tensor's memory, when no gradient is
   needed) and everything else -- derivatives, float32, GPUs -- the
   element-wise program :attr:`ArrayFunction.pure` (see there for why).
 * ``"casadi"``: a ``casadi.Function`` over SX symbols named after the
@@ -320,7 +320,7 @@ def _jax_with_c(fn, pure):
 
 
 def _torch_with_c(fn, pure):
-    """``pure``, but a float64 CPU tensor that needs no gradient goes through the C kernel in place."""
+    """``pure``, but a float64 CPU tensor that needs no gradient (and is not traced) goes through the C kernel."""
     import torch
 
     from .numeric import NumericFunction

@@ -3,8 +3,8 @@ r"""Sweeps larger than memory: a compiled function over a grid, chunk by chunk o
 :func:`sweep` evaluates ``f`` (any symkin numeric function: numpy or C
 backend) at every point of a Cartesian grid of configurations -- ``10^8``
 to ``10^{10}`` of them if need be -- without ever holding them: the grid is
-a lazy ``dask.array`` of chunk *starts*, each task makes its chunk's point
-indices, turns them into configurations, evaluates ``f`` on them as one batch, measures one number
+a lazy ``dask.array`` of point *indices*, each chunk turns its indices into
+configurations, evaluates ``f`` on them as one batch, measures one number
 per configuration (``|det J|``, the manipulability, a condition number) and
 keeps only what the reductions need (minimum and maximum with where they
 are, a histogram, the count below a threshold). Peak memory is a few chunks
@@ -89,12 +89,9 @@ def _configurations(index, axes, shape, fixed):
     return q
 
 
-def _block(start, f, measure, axes, shape, fixed, below, edges, chunk, total):
-    """One chunk from its first index: evaluate, measure, reduce to a small record array (all that is kept)."""
-    first = int(start[0])
-    index = np.arange(first, min(first + chunk, total), dtype=np.int64)
+def _block(index, f, measure, axes, shape, fixed, below, edges):
+    """One chunk: evaluate, measure, reduce to a small record array (the only thing kept)."""
     q = _configurations(index, axes, shape, fixed)
-    del start
     m = np.asarray(measure(f(q), q), dtype=float).reshape(len(index))
     ok = np.isfinite(m)
     lo = int(np.argmin(np.where(ok, m, np.inf))) if ok.any() else 0
@@ -166,13 +163,10 @@ def sweep(f: Callable, grid: Sequence, *, measure: Callable | None = None, fixed
     total = int(np.prod(shape, dtype=object))
     measure = measure or (lambda values, q: values)
     edges = np.asarray(bins, dtype=float) if bins is not None else np.zeros(0)
-    # one task per chunk, given only its first index: each task makes its own indices, so the graph holds no
-    # index arrays and a chunk is one task, not an arange task and its consumer
-    starts = da.arange(0, total, int(chunk), chunks=1, dtype=np.int64)
-    recs = starts.map_blocks(_block, f, measure, axes, shape, fixed, below, edges, int(chunk), total,
-                             dtype=np.dtype([("count", "i8"), ("min", "f8"), ("max", "f8"), ("imin", "i8"),
-                                             ("imax", "i8"), ("below", "i8"),
-                                             ("hist", "i8", (max(len(edges) - 1, 1),))]))
+    index = da.arange(total, chunks=int(chunk), dtype=np.int64)
+    recs = index.map_blocks(_block, f, measure, axes, shape, fixed, below, edges, dtype=np.dtype(
+        [("count", "i8"), ("min", "f8"), ("max", "f8"), ("imin", "i8"), ("imax", "i8"), ("below", "i8"),
+         ("hist", "i8", (max(len(edges) - 1, 1),))]), chunks=((1,) * index.numblocks[0],))
     if client is not None:
         (out,) = client.compute([recs], sync=True)
     else:
