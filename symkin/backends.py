@@ -437,6 +437,9 @@ def casadi_function(fn, name: str = "f"):
     return ca.Function(name, inputs, [out], names, ["out"])
 
 
+_F64 = np.dtype(np.float64)
+
+
 class CasadiCall:
     """Call a ``casadi.Function`` from Python without CasADi's per-call conversions.
 
@@ -513,13 +516,20 @@ class CasadiCall:
         self._res = res.reshape(self.shape)       # a view of the buffer
 
     def __call__(self, *values):
-        if len(values) != len(self._args):
-            raise TypeError(f"expected {len(self._args)} argument(s) ({', '.join(self.function.name_in())}), "
-                            f"got {len(values)}")
-        for a, v in zip(self._args, values):
-            if v.__class__ is not np.ndarray or v.dtype != np.float64 or v.shape != a.shape:
+        args = self._args
+        if len(values) == 1 == len(args):        # the common case, without the loop (0.2 µs of ~1)
+            v, a = values[0], args[0]
+            if v.__class__ is not np.ndarray or v.dtype is not _F64 or v.shape != a.shape:
                 v = self._checked(a, v)
             a[...] = v
+        else:
+            if len(values) != len(args):
+                raise TypeError(f"expected {len(args)} argument(s) ({', '.join(self.function.name_in())}), "
+                                f"got {len(values)}")
+            for a, v in zip(args, values):
+                if v.__class__ is not np.ndarray or v.dtype is not _F64 or v.shape != a.shape:
+                    v = self._checked(a, v)
+                a[...] = v
         self._eval()
         return self._res.copy()                  # a copy: the buffer is reused by the next call
 
