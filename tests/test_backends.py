@@ -140,7 +140,7 @@ def test_vmap_broadcasting_dtype_and_device_follow_the_input(rng):
 
 
 def test_the_cpu_kernels_keep_every_transformation_and_derivative(rng):
-    """The C kernel (XLA FFI for JAX, in place for PyTorch) under jit, vmap, autodiff of two orders."""
+    """The C kernel (XLA FFI for JAX, on the tensor's memory for PyTorch) under jit, vmap and autodiff of two orders."""
     if not c_available():
         pytest.skip("no C compiler: the kernels are the element-wise programs (tested above)")
     arm = robots.ur5(numeric=True)
@@ -198,7 +198,8 @@ def test_the_kernels_step_aside_for_tracing_forward_mode_and_export(rng):
     ft, fj, fc = J.lambdify(backend="torch"), J.lambdify(backend="jax"), J.lambdify(backend="c")
     q = _batch(arm, rng, 2)
     with fwAD.dual_level():
-        tangent = fwAD.unpack_dual(ft(fwAD.make_dual(torch.as_tensor(q[0]), torch.ones(6, dtype=torch.float64)))).tangent
+        dual = fwAD.make_dual(torch.as_tensor(q[0]), torch.ones(6, dtype=torch.float64))
+        tangent = fwAD.unpack_dual(ft(dual)).tangent
     h = 1e-6
     want = (fc(q[0] + h) - fc(q[0] - h)) / (2 * h)          # the derivative along (1, ..., 1)
     assert tangent is not None
