@@ -34,8 +34,8 @@ TIER_MARKS = ("symbolic", "numeric", "peer")
 #: cannot carry marks of their own, so they are listed here.
 SLOW_DOCTESTS = {
     "README.md",           # one item, and the longest of the symbolic tier (~20 s)
-    "symkin/backends.py",  # imports CasADi
-    "symkin/sweep.py",     # imports Dask
+    "symkin/numeric/array_backends.py",  # imports CasADi
+    "symkin/numeric/sweep.py",     # imports Dask
 }
 
 

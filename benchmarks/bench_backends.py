@@ -19,7 +19,7 @@ In one run, interleaved medians (``bench_numeric.interleave``), wall clock:
 Goals printed beside: jax and torch batches within 3x of the C backend;
 CasADi single call <= 2x Pinocchio.
 
-Dask: ``symkin.sweep`` of the PUMA 560's ``|det J|`` (the factored closed
+Dask: ``symkin.numeric.sweep`` of the PUMA 560's ``|det J|`` (the factored closed
 form, compiled) over ``--sweep`` grid points with a local cluster of 1 and
 of 2 worker processes (1 thread each); throughput and the workers' peak
 resident memory. Goal: 2 workers >= 1.6x one worker.
@@ -172,7 +172,7 @@ def batch(arm, fns, n, rounds):
 def sweep_table(points):
     import distributed
 
-    from symkin.sweep import memory_mb, sweep
+    from symkin.numeric.sweep import memory_mb, sweep
 
     puma = symkin.robots.puma560(numeric=True)
     det = puma.jacobian().det()
@@ -209,7 +209,7 @@ def main(argv=None):
     import torch
     from bench_numeric import build_model, interleave
 
-    from symkin.backends import CasadiCall
+    from symkin.numeric.array_backends import CasadiCall
 
     jax.config.update("jax_enable_x64", True)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])

@@ -6,7 +6,7 @@ printed, since the machine may be shared.
 
 (a) ``chain.joint_rates(V, at=q)`` after ``chain.inverse_jacobian()``
     (PUMA 560): the derivation once, then the median of ``--calls`` calls at
-    random configurations, and how many times ``symkin.inverse.inverse_jacobian``
+    random configurations, and how many times ``symkin.kinematics.inverse.inverse_jacobian``
     ran (goal: once; it used to run on every call, ≈0.8 s each).
 (b) ``inverse_jacobian(frame=0)`` of the PUMA 560, the UR5, the Stanford arm
     and the ABB IRB 120 (defined below from ABB's DH table, symbolic
@@ -39,8 +39,8 @@ import sympy as sp
 from sympy import pi
 from sympy.core.cache import clear_cache
 
-import symkin.inverse
-import symkin.simplification
+import symkin.kinematics.inverse
+import symkin.core.simplification
 from symkin import SerialChain, coordinates, robots
 
 
@@ -72,13 +72,13 @@ def bench_joint_rates(calls: int, rng) -> None:
     print("(a) PUMA 560: joint_rates(V, at=q) after inverse_jacobian()")
     arm = robots.puma560()
     derived = []
-    original = symkin.inverse.inverse_jacobian
+    original = symkin.kinematics.inverse.inverse_jacobian
 
     def counting(*args, **kw):
         derived.append(args[1:])
         return original(*args, **kw)
 
-    symkin.inverse.inverse_jacobian = counting
+    symkin.kinematics.inverse.inverse_jacobian = counting
     try:
         cpu, wall, _ = timed(arm.inverse_jacobian)
         print(f"    inverse_jacobian()            cpu {cpu:6.2f} s  wall {wall:6.2f} s")
@@ -93,8 +93,8 @@ def bench_joint_rates(calls: int, rng) -> None:
             print(f"    joint_rates(frame={frame!s:4}, at=) first cpu {cpus[0]:6.3f} s, median of {calls} "
                   f"cpu {statistics.median(cpus):6.3f} s  wall {statistics.median(walls):6.3f} s")
     finally:
-        symkin.inverse.inverse_jacobian = original
-    print(f"    symkin.inverse.inverse_jacobian ran {len(derived)} times: {derived}")
+        symkin.kinematics.inverse.inverse_jacobian = original
+    print(f"    symkin.kinematics.inverse.inverse_jacobian ran {len(derived)} times: {derived}")
 
 
 def bench_base_inverses(skip_irb: bool, rng) -> None:
@@ -106,7 +106,7 @@ def bench_base_inverses(skip_irb: bool, rng) -> None:
         cpu_c, wall_c, Jc = timed(make().inverse_jacobian)
         arm = make()
         cpu, wall, J0 = timed(arm.inverse_jacobian, frame=0)
-        ops = symkin.simplification.count_ops_cse(J0.matrix)
+        ops = symkin.core.simplification.count_ops_cse(J0.matrix)
         # against the compact frame's inverse turned into frame 0 (numbers)
         f0, fc = J0.lambdify(), Jc.lambdify()
         R = sp.lambdify([arm.coordinates, list(arm.parameters)], arm.rotation(0, Jc.frame), "numpy")
@@ -122,7 +122,7 @@ def bench_base_inverses(skip_irb: bool, rng) -> None:
 
 
 def _baxter() -> SerialChain:
-    from symkin.robotfile import from_urdf
+    from symkin.io.robot_file import from_urdf
 
     dist = importlib.metadata.distribution("example-robot-data")
     hits = [f for f in dist.files or () if str(f).replace("\\", "/").endswith("robots/baxter_description/urdf/baxter.urdf")]
@@ -136,7 +136,7 @@ def bench_baxter(closed: bool) -> None:
     except (importlib.metadata.PackageNotFoundError, IndexError):
         print("    example-robot-data is not installed: skipped")
         return
-    from symkin import program
+    from symkin.core import program
 
     arm = _baxter()
     tilts = program._tilts(arm) if hasattr(program, "_tilts") else "?"   # "?": a symkin before the estimate

@@ -7,7 +7,7 @@ timed call (CPU via ``time.process_time``, medians of the repetitions):
     ``chain.jacobian(frame=j)`` for every frame j = 0 ... N. For each frame
     it prints the CPU time (from a new chain, and given the chain's link
     velocities), the raw ``sympy.count_ops``, the operations after CSE
-    (``symkin.simplification.count_ops_cse``) and that CSE count split into
+    (``symkin.core.simplification.count_ops_cse``) and that CSE count split into
     multiplications, additions (ADD + SUB), negations, trig calls and the rest
     (``sympy.count_ops(..., visual=True)`` of the CSE replacements + reduced
     expressions). The cheapest frame is marked. Reference for the PUMA: {}^3J
@@ -57,8 +57,8 @@ import sympy as sp
 from sympy.core.cache import clear_cache
 
 from _common import ROBOTS, agree, cpu, dh_matrix, ops, random_point  # benchmarks/_common.py
-from symkin.jacobians import compact_jacobian, determinant
-from symkin.simplification import count_ops_cse
+from symkin.kinematics.jacobian import compact_jacobian, determinant
+from symkin.core.simplification import count_ops_cse
 
 RTB_MODELS = {"puma560": "Puma560", "ur5": "UR5"}
 

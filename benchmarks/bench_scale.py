@@ -1,6 +1,6 @@
 """Benchmark: Jacobians of 6- to 30-axis chains -- program form, closed form, the plain SymPy route; numbers at 30 axes.
 
-Chains: ``symkin.random_chains.random_dh_chain(n, seed)`` for n = 6, 12, 18,
+Chains: ``symkin.robots.random_chains.random_dh_chain(n, seed)`` for n = 6, 12, 18,
 24, 30 and seeds 0, 1, 2 (α ∈ {0, ±π/2}, about 60 % of a and d symbolic,
 about one joint in five prismatic).
 
@@ -52,7 +52,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 
 import symkin  # noqa: E402
 
-from symkin.random_chains import random_dh_chain  # noqa: E402
+from symkin.robots.random_chains import random_dh_chain  # noqa: E402
 
 from _common import dh_matrix  # noqa: E402
 

@@ -5,6 +5,9 @@ notation of Ghosal's lecture *Velocity and Static Analysis of Manipulators*,
 keeps them compact, prints them as LaTeX and turns them into fast numeric
 functions.
 
+Every name below is imported on first use (the README's "House" table says
+where each lives), so ``import symkin`` costs little more than SymPy.
+
 Examples
 --------
 >>> import symkin
@@ -13,83 +16,70 @@ Examples
 cos(beta)*alpha_dot + gamma_dot
 """
 
-from .angular import (
-    Omega_L,
-    Omega_R,
-    euler_rate_matrix,
-    euler_singularities,
-    omega_body,
-    omega_space,
-    point_velocity,
-)
-from .coords import Coordinate, coordinate, coordinates, coordinates_of, dot, time_derivative
-from .errors import (
-    AxisError,
-    CompileError,
-    DHError,
-    InputError,
-    InputTypeError,
-    RobotFileError,
-    SingularConfigurationError,
-    FrameIndexError,
-    MechanismError,
-    CoordinateError,
-    DependentRowsError,
-    NotARotationError,
-    NotSkewSymmetricError,
-    ShapeError,
-    SymkinError,
-    UnknownSequenceError,
-)
-from .rotation import (
-    EULER_SEQUENCES,
-    check_rotation,
-    euler,
-    is_rotation,
-    rot,
-    rot_x,
-    rot_y,
-    rot_z,
-    skew,
-    vee,
-)
-from .simplification import count_ops_cse, cse, simplify, trig_equal, trig_reduce
-from .chain import Fixed, Link, Prismatic, Revolute, SerialChain
-from .propagation import FrameVelocity, LinkVelocities, link_velocities
-from . import robots
-from .printing import LectureLatexPrinter, latex
-from .printing import quantity as latex_quantity
-from .document import Derivation
-from .numeric import NumericFunction, lambdify
-from . import parallel
-from .closedloop import ClosedLoop
-from .jacobians import TASKS, Jacobian, jacobian, singularities
-from .analytical import AnalyticalJacobian, analytical_jacobian
-from .result import AngularQuantity, FrameVector, MatrixResult
-from .statics import JointForces, condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid
-from .singular import SingularFamily, SingularSet, Singularity, never_zero, singular_conditions
-from . import display
-from .display import init_printing
+from . import moved_modules as _moved_modules
+from .lazy import attach as _attach
 
 __version__ = "0.1.0"
 
-__all__ = [
-    "Coordinate", "coordinate", "coordinates", "coordinates_of", "dot", "time_derivative",
-    "rot_x", "rot_y", "rot_z", "rot", "skew", "vee", "euler", "EULER_SEQUENCES",
-    "is_rotation", "check_rotation",
-    "Omega_R", "Omega_L", "omega_space", "omega_body", "euler_rate_matrix",
-    "euler_singularities", "point_velocity",
-    "trig_reduce", "simplify", "trig_equal", "cse", "count_ops_cse", "Singularity", "singular_conditions",
-    "SerialChain", "Link", "Revolute", "Prismatic", "Fixed",
-    "FrameVelocity", "LinkVelocities", "link_velocities", "robots",
-    "LectureLatexPrinter", "latex", "latex_quantity", "init_printing", "display", "Derivation", "lambdify",
-    "NumericFunction",
-    "parallel", "ClosedLoop",
-    "Jacobian", "AnalyticalJacobian", "FrameVector", "AngularQuantity", "MatrixResult", "TASKS", "jacobian", "analytical_jacobian",
-    "singularities", "SingularSet", "SingularFamily", "never_zero",
-    "JointForces", "joint_forces", "manipulability", "condition_number", "velocity_ellipsoid", "force_ellipsoid", "null_wrench",
-    "SymkinError", "ShapeError", "NotARotationError", "NotSkewSymmetricError",
-    "UnknownSequenceError", "AxisError", "DHError", "FrameIndexError", "MechanismError", "RobotFileError",
-    "CoordinateError", "DependentRowsError",
-    "CompileError", "InputError", "InputTypeError", "SingularConfigurationError",
-]
+_moved_modules.install()
+
+#: public name -> the module that defines it
+_NAMES = {
+    # core
+    **dict.fromkeys(["Coordinate", "coordinate", "coordinates", "coordinates_of", "dot", "time_derivative"],
+                    ".core.coordinates"),
+    **dict.fromkeys(["count_ops_cse", "cse", "simplify", "trig_equal", "trig_reduce"], ".core.simplification"),
+    **dict.fromkeys(["LectureLatexPrinter", "latex"], ".core.latex"),
+    **dict.fromkeys(["AngularQuantity", "FrameVector", "MatrixResult", "ArrayResult"], ".core.results"),
+    **dict.fromkeys(["SingularFamily", "SingularSet", "Singularity", "never_zero", "singular_conditions"],
+                    ".core.singular_sets"),
+    "Program": ".core.program",
+    # errors
+    **dict.fromkeys(["AxisError", "CompileError", "DHError", "InputError", "InputTypeError", "RobotFileError",
+                     "SingularConfigurationError", "FrameIndexError", "MechanismError", "CoordinateError",
+                     "DependentRowsError", "NotARotationError", "NotSkewSymmetricError", "ShapeError",
+                     "SymkinError", "UnknownSequenceError"], ".errors"),
+    # spatial
+    **dict.fromkeys(["EULER_SEQUENCES", "check_rotation", "euler", "is_rotation", "rot", "rot_x", "rot_y", "rot_z",
+                     "skew", "vee"], ".spatial.rotations"),
+    **dict.fromkeys(["Omega_L", "Omega_R", "euler_rate_matrix", "euler_singularities", "omega_body", "omega_space",
+                     "point_velocity"], ".spatial.angular_velocity"),
+    # model
+    **dict.fromkeys(["Joint", "Revolute", "Prismatic", "Fixed", "Mimic", "Link"], ".model.joints"),
+    "SerialChain": ".chain",
+    # kinematics
+    **dict.fromkeys(["FrameVelocity", "LinkVelocities", "link_velocities"], ".kinematics.velocities"),
+    **dict.fromkeys(["FrameAcceleration", "LinkAccelerations", "link_accelerations"], ".kinematics.accelerations"),
+    **dict.fromkeys(["TASKS", "Jacobian", "jacobian", "singularities"], ".kinematics.jacobian"),
+    **dict.fromkeys(["AnalyticalJacobian", "analytical_jacobian"], ".kinematics.analytical"),
+    **dict.fromkeys(["JacobianDot", "JacobianDotRates", "Hessian", "jacobian_dot", "jacobian_dot_rates", "hessian"],
+                    ".kinematics.jacobian_derivatives"),
+    **dict.fromkeys(["InverseJacobian", "InverseVelocity", "JointRates", "inverse_jacobian", "joint_rates"],
+                    ".kinematics.inverse"),
+    **dict.fromkeys(["JointForces", "condition_number", "force_ellipsoid", "joint_forces", "manipulability",
+                     "null_wrench", "velocity_ellipsoid"], ".kinematics.statics"),
+    # numeric
+    **dict.fromkeys(["NumericFunction", "lambdify"], ".numeric.functions"),
+    # parallel, io, report
+    "ClosedLoop": ".parallel.mechanism",
+    **dict.fromkeys(["URDFChain", "from_urdf"], ".io.urdf"),
+    "Derivation": ".report.document",
+    "init_printing": ".report.jupyter",
+}
+
+_getattr, __dir__, _public = _attach(__name__, _NAMES, modules=("robots", "parallel"))
+
+
+def __getattr__(name):
+    if name == "latex_quantity":  # the lecture's symbols for a quantity, under the name symkin 0.1 exported
+        from .core.latex import quantity
+
+        return quantity
+    if name == "display":  # symkin 0.1's module of that name
+        from .report import jupyter
+
+        return jupyter
+    return _getattr(name)
+
+
+__all__ = sorted(_public + ["robots", "parallel", "latex_quantity", "display"])

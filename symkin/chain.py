@@ -44,14 +44,14 @@ from functools import cached_property
 
 import sympy as sp
 
-from .coords import Coordinate
-from .dh import DH_KEYS, dh_link
+from .core.coordinates import Coordinate
+from .model.dh import DH_KEYS, dh_link
 from .errors import DHError, FrameIndexError, InputError, InputTypeError
-from .joints import Fixed, Joint, Link, Prismatic, Revolute, rotation_part, transform, translation_part
-from .rotation import as_vector3
-from .simplification import matmul
-from .simplification import CHAIN
-from .simplification import simplify as _simplify
+from .model.joints import Fixed, Joint, Link, Prismatic, Revolute, rotation_part, transform, translation_part
+from .spatial.rotations import as_vector3
+from .core.simplification import matmul
+from .core.simplification import CHAIN
+from .core.simplification import simplify as _simplify
 
 __all__ = [
     "Joint",
@@ -343,25 +343,25 @@ class SerialChain:
             new_links.append(Link(j, link.pre.xreplace(rep), link.post.xreplace(rep), link.name, dh))
         return SerialChain(tuple(new_links), self.name, {}, self.simplifier)
 
-    # -- velocities (symkin.propagation) -------------------------------------
+    # -- velocities (symkin.kinematics.velocities) -------------------------------------
     def link_velocities(self, simplify=CHAIN, progress=None, form: str = "closed"):
         """Velocities of every frame by outward propagation (eqs. 13–16).
 
         ``simplify`` defaults to the chain's own simplifier; the default
         result is cached on the chain. See
-        :func:`symkin.propagation.link_velocities` for the parameters.
+        :func:`symkin.kinematics.velocities.link_velocities` for the parameters.
 
         Parameters
         ----------
         form : {"closed", "program", "auto"}
             ``"closed"`` (the default): simplified closed forms, one
-            :class:`symkin.propagation.FrameVelocity` per frame;
+            :class:`symkin.kinematics.velocities.FrameVelocity` per frame;
             ``"program"``: every link's ``[V; ω]`` as the columns of a
-            :class:`symkin.program.Program` of named intermediates (linear
-            in the number of axes; :func:`symkin.program.velocities_program`);
-            ``"auto"``: the program from :data:`symkin.program.PROGRAM_DOF`
+            :class:`symkin.core.program.Program` of named intermediates (linear
+            in the number of axes; :func:`symkin.core.program.velocities_program`);
+            ``"auto"``: the program from :data:`symkin.core.program.PROGRAM_DOF`
             joints on, or for inexact (decimal) angles
-            (:func:`symkin.program.prefers_program`).
+            (:func:`symkin.core.program.prefers_program`).
 
         Examples
         --------
@@ -371,8 +371,8 @@ class SerialChain:
         >>> planar_2r().link_velocities(form="program").shape   # [V; ω] of frames 1, 2, 3
         (6, 3)
         """
-        from .program import resolve_form, velocities_program
-        from .propagation import link_velocities
+        from .core.program import resolve_form, velocities_program
+        from .kinematics.velocities import link_velocities
 
         if resolve_form(self, form) == "program":
             cache = self.__dict__.setdefault("_jacobians", {})
@@ -391,7 +391,7 @@ class SerialChain:
         r"""Angular and linear accelerations of every frame, outward from the base (eqs. 13–16 differentiated).
 
         The default result is cached on the chain; see
-        :func:`symkin.acceleration.link_accelerations`.
+        :func:`symkin.kinematics.accelerations.link_accelerations`.
 
         Examples
         --------
@@ -399,7 +399,7 @@ class SerialChain:
         >>> planar_2r().link_accelerations()[2].omega_dot.T
         Matrix([[0, 0, theta_1_ddot + theta_2_ddot]])
         """
-        from .acceleration import link_accelerations
+        from .kinematics.accelerations import link_accelerations
 
         if simplify != CHAIN and simplify is not self.simplifier:
             return link_accelerations(self, simplify, progress)
@@ -409,21 +409,21 @@ class SerialChain:
             self.__dict__["_accelerations"] = cached
         return cached
 
-    # -- Jacobians and statics (symkin.jacobians, symkin.statics) -----------
+    # -- Jacobians and statics (symkin.kinematics.jacobian, symkin.kinematics.statics) -----------
     def jacobian(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
                  progress=None):
-        """Geometric Jacobian ``[V; ω] = J q̇``; see :func:`symkin.jacobians.jacobian`.
+        """Geometric Jacobian ``[V; ω] = J q̇``; see :func:`symkin.kinematics.jacobian.jacobian`.
 
         Parameters
         ----------
         form : {"auto", "closed", "program"}
             ``"closed"``: simplified closed-form entries (a :class:`symkin.Jacobian`);
-            ``"program"``: a :class:`symkin.program.Program` of named
+            ``"program"``: a :class:`symkin.core.program.Program` of named
             intermediates, built link by link, linear in the number of axes;
             ``"auto"``: the program for inexact (decimal) angles, else
-            closed below :data:`symkin.program.PROGRAM_DOF` joints (a
+            closed below :data:`symkin.core.program.PROGRAM_DOF` joints (a
             tilted constant rotation counting as two: Baxter's arm),
-            program from there on (:func:`symkin.program.prefers_program`).
+            program from there on (:func:`symkin.core.program.prefers_program`).
             The result's ``form`` says which.
         progress : callable, optional
             ``progress(i, n)`` while a program is built.
@@ -437,8 +437,8 @@ class SerialChain:
         >>> planar_3r().jacobian(form="program").form
         'program'
         """
-        from .jacobians import jacobian
-        from .program import jacobian_program, resolve_form
+        from .kinematics.jacobian import jacobian
+        from .core.program import jacobian_program, resolve_form
 
         plain = point is None and link is None and task is None
         if resolve_form(self, form, program_allowed=plain) == "program":
@@ -460,10 +460,10 @@ class SerialChain:
 
     def jacobian_dot(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
                      progress=None):
-        """``J̇``, the time derivative of :meth:`jacobian` (same arguments); see :func:`symkin.hessian.jacobian_dot`.
+        """``J̇``, the time derivative of :meth:`jacobian` (same arguments); see :func:`symkin.kinematics.jacobian_derivatives.jacobian_dot`.
 
         ``form`` as for :meth:`jacobian` (the program form: the last frame's
-        origin, all six rows, :func:`symkin.program.jacobian_dot_program`).
+        origin, all six rows, :func:`symkin.core.program.jacobian_dot_program`).
 
         Examples
         --------
@@ -475,7 +475,7 @@ class SerialChain:
 
     def jacobian_dot_rates(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
                            progress=None):
-        """``J̇ q̇``, the velocity-product term of ``V̇ = J q̈ + J̇ q̇``; see :func:`symkin.hessian.jacobian_dot_rates`.
+        """``J̇ q̇``, the velocity-product term of ``V̇ = J q̈ + J̇ q̇``; see :func:`symkin.kinematics.jacobian_derivatives.jacobian_dot_rates`.
 
         Examples
         --------
@@ -487,7 +487,7 @@ class SerialChain:
 
     def hessian(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
                 progress=None):
-        """The kinematic Hessian ``∂J/∂q`` (``n × rows × n``); see :func:`symkin.hessian.hessian`.
+        """The kinematic Hessian ``∂J/∂q`` (``n × rows × n``); see :func:`symkin.kinematics.jacobian_derivatives.hessian`.
 
         Examples
         --------
@@ -498,8 +498,9 @@ class SerialChain:
         return self._one_up("hessian", frame, point, link, task, form, progress)
 
     def _one_up(self, what, frame, point, link, task, form, progress):
-        from . import hessian as closed
-        from . import program, program_dot
+        from .kinematics import jacobian_derivatives as closed
+        from .core import program as program
+        from .kinematics import derivative_programs as program_dot
 
         plain = point is None and link is None and task is None
         if program.resolve_form(self, form, program_allowed=plain) == "program":
@@ -520,9 +521,9 @@ class SerialChain:
                 cache[key] = getattr(closed, what)(self, frame, point, link, task)
         return cache[key]
 
-    # -- inverse velocity kinematics (symkin.inverse) ------------------------
+    # -- inverse velocity kinematics (symkin.kinematics.inverse) ------------------------
     def inverse_jacobian(self, frame: int | None = None, task=None):
-        """Closed-form ``J⁻¹`` of a square Jacobian, with its singular set; see :func:`symkin.inverse.inverse_jacobian`.
+        """Closed-form ``J⁻¹`` of a square Jacobian, with its singular set; see :func:`symkin.kinematics.inverse.inverse_jacobian`.
 
         Derived once per ``(frame, task)`` and kept on the chain; so is the
         ``ValueError`` where there is none (not square, not compact), raised
@@ -534,7 +535,7 @@ class SerialChain:
         >>> planar_2r().inverse_jacobian().shape
         (2, 2)
         """
-        from .inverse import inverse_jacobian
+        from .kinematics.inverse import inverse_jacobian
 
         cache = self.__dict__.setdefault("_jacobians", {})
         key = ("inverse", frame, task if task is None or isinstance(task, str) else tuple(task))
@@ -549,7 +550,7 @@ class SerialChain:
         return found
 
     def joint_rates(self, twist, frame: int | None = None, task=None, at=None):
-        """``q̇ = J⁻¹ V`` for a desired twist; see :func:`symkin.inverse.joint_rates`.
+        """``q̇ = J⁻¹ V`` for a desired twist; see :func:`symkin.kinematics.inverse.joint_rates`.
 
         The inverse is this chain's :meth:`inverse_jacobian` (derived on the
         first call, then reused), so calls at many configurations only
@@ -561,12 +562,12 @@ class SerialChain:
         >>> planar_2r().joint_rates([0, 1], at={"theta_1": 0, "theta_2": 1.2}).shape
         (2,)
         """
-        from .inverse import joint_rates
+        from .kinematics.inverse import joint_rates
 
         return joint_rates(self, twist, frame, task, at, inverse=SerialChain.inverse_jacobian)
 
     def inverse_velocity(self, frame: int = 0, point=None, task=None, backend: str = "c-or-numpy", params=None):
-        """Numeric pseudo-inverse, damped least squares, null space, manipulability; see :class:`symkin.inverse.InverseVelocity`.
+        """Numeric pseudo-inverse, damped least squares, null space, manipulability; see :class:`symkin.kinematics.inverse.InverseVelocity`.
 
         Examples
         --------
@@ -574,18 +575,18 @@ class SerialChain:
         >>> panda(numeric=True).inverse_velocity(backend="numpy").dof
         7
         """
-        from .inverse import InverseVelocity
+        from .kinematics.inverse import InverseVelocity
 
         return InverseVelocity(self, frame, point, task, backend, params)
 
     def analytical_jacobian(self, euler: str = "ZYX", frame: int = 0, intrinsic: bool = True, angles=None):
-        """Analytical Jacobian of the pose of {N} relative to ``frame``; see :func:`symkin.analytical.analytical_jacobian`."""
-        from .analytical import analytical_jacobian
+        """Analytical Jacobian of the pose of {N} relative to ``frame``; see :func:`symkin.kinematics.analytical.analytical_jacobian`."""
+        from .kinematics.analytical import analytical_jacobian
 
         return analytical_jacobian(self, euler, frame, intrinsic, angles)
 
     def singularities(self, task=None, rows=None, gram: bool = False):
-        """Singular set of the chain's Jacobian; see :func:`symkin.jacobians.singularities`.
+        """Singular set of the chain's Jacobian; see :func:`symkin.kinematics.jacobian.singularities`.
 
         Examples
         --------
@@ -594,19 +595,19 @@ class SerialChain:
         >>> s.task, [str(c) for c in s]
         (('v_x', 'v_y', 'v_z', 'omega_z'), ['sin(theta_2) = 0  (theta_2 = 0, pi)'])
         """
-        from .jacobians import singularities
+        from .kinematics.jacobian import singularities
 
         return singularities(self, task=task, rows=rows, gram=gram)
 
     def point_velocity(self, link: int, point=None, frame: int = 0):
-        """``[V; ω]`` of a point fixed in ``link``; see :func:`symkin.jacobians.point_velocity`."""
-        from .jacobians import point_velocity
+        """``[V; ω]`` of a point fixed in ``link``; see :func:`symkin.kinematics.jacobian.point_velocity`."""
+        from .kinematics.jacobian import point_velocity
 
         return point_velocity(self, link, point, frame)
 
     def joint_forces(self, force, moment, frame: int | None = None, method: str = "jacobian", form: str = "auto"):
-        """Joint torques/forces for a tip wrench; see :func:`symkin.statics.joint_forces`."""
-        from .statics import joint_forces
+        """Joint torques/forces for a tip wrench; see :func:`symkin.kinematics.statics.joint_forces`."""
+        from .kinematics.statics import joint_forces
 
         return joint_forces(self, force, moment, frame, method, form)
 

@@ -52,9 +52,9 @@ _EULER_NAMES = ("alpha", "beta", "gamma")
 
 
 def _euler_result(seq: str, frame: str, intrinsic: bool):
-    from .angular import euler_rate_matrix, euler_singularities, omega_body, omega_space
-    from .coords import coordinates, dot
-    from .rotation import euler, parse_sequence
+    from .spatial.angular_velocity import euler_rate_matrix, euler_singularities, omega_body, omega_space
+    from .core.coordinates import coordinates, dot
+    from .spatial.rotations import euler, parse_sequence
 
     parse_sequence(seq)
     angles = coordinates(" ".join(_EULER_NAMES))
@@ -68,7 +68,7 @@ def _euler_result(seq: str, frame: str, intrinsic: bool):
 
 
 def _print_euler(seq: str, frame: str, intrinsic: bool, fmt: str, out) -> None:
-    from .printing import latex as lecture_latex
+    from .core.latex import latex as lecture_latex
 
     angles, omega, E, sing = _euler_result(seq, frame, intrinsic)
     kind = "intrinsic" if intrinsic else "extrinsic"
@@ -194,9 +194,9 @@ def _output(output: str | None, stem: str, fmt: str, source: str | None = None) 
 
 
 def _derive_euler(args) -> int:
-    from .coords import dot
-    from .derive import euler_derivation
-    from .rotation import parse_sequence
+    from .core.coordinates import dot
+    from .report.derivations import euler_derivation
+    from .spatial.rotations import parse_sequence
 
     if not args.sequence:
         raise _Usage("derive euler needs a sequence, e.g. symkin derive euler ZYZ")
@@ -223,7 +223,7 @@ def _derive_euler(args) -> int:
 
 
 def _cmd_derive(args) -> int:
-    from .derive import robot_derivation
+    from .report.derivations import robot_derivation
 
     _check_document_options(args)
     target = args.target or "planar-3r"
@@ -233,7 +233,7 @@ def _cmd_derive(args) -> int:
         raise _Usage(f"unexpected argument {args.sequence!r} after the robot name")
     if args.extrinsic:
         raise _Usage("--extrinsic is for Euler angles: symkin derive euler SEQ --extrinsic")
-    from . import parallel
+    from . import parallel as parallel
 
     mech, source = _robot(target, args.tip, not args.no_snap)
     if isinstance(mech, parallel.ClosedLoop):
@@ -278,8 +278,8 @@ def _cmd_derive(args) -> int:
 
 def _robot(target: str, tip: str | None, snap: bool = True):
     """``(mechanism, file or None)``: a catalogue name (serial or closed), or a robot file (.toml, .urdf)."""
-    from .parallel_catalogue import get as closed
-    from .robots import get as serial
+    from .parallel.catalogue import get as closed
+    from .robots.serial import get as serial
 
     try:
         mech = serial(target)
@@ -300,10 +300,10 @@ def _robot(target: str, tip: str | None, snap: bool = True):
 
 
 def _urdf_links(path):
-    """``(links, leaves)`` of a URDF that :func:`symkin.robotfile.from_urdf` has already accepted."""
+    """``(links, leaves)`` of a URDF that :func:`symkin.io.robot_file.from_urdf` has already accepted."""
     import xml.etree.ElementTree as ET
 
-    from .filetext import read_text
+    from .io.safe_text import read_text
 
     root = ET.fromstring(read_text(path))
     links = [l.get("name") for l in root.findall("link")]
@@ -326,7 +326,7 @@ def _report_snapped(chain, path) -> None:
 
 
 def _load_unreported(path: str, tip: str | None, snap: bool):
-    from .robotfile import RobotFileError, from_urdf, load
+    from .io.robot_file import RobotFileError, from_urdf, load
 
     is_urdf = os.path.splitext(path)[1].lower() in (".urdf", ".xml")
     if tip is None:
@@ -358,7 +358,7 @@ def _emit_code(chain, what, frame, fmt, output, progress, source=None, form="aut
         raise _Usage(f"--format {fmt} writes code for --what fk, jacobian or velocities, not {what}")
     name = f"{_ident(chain.name)}_{kind}"
     output = _output(output, name, fmt, source)
-    from .program import fk_program, resolve_form, twist_program
+    from .core.program import fk_program, resolve_form, twist_program
 
     program = resolve_form(chain, form) == "program"
     if program:  # named intermediates link by link: the statements of the generated code
@@ -389,7 +389,7 @@ def _emit_code(chain, what, frame, fmt, output, progress, source=None, form="aut
 
 
 def _write_code(name, args, expr, params, fmt, output):
-    from .codegen import c_code, python_code
+    from .core.code_export import c_code, python_code
 
     if fmt == "python":
         _write_or_print(python_code(name, args, expr, params), output)
@@ -408,16 +408,16 @@ def _write_or_print(text, output):
     if not output:
         sys.stdout.write(text)
         return
-    from .files import write_text
+    from .output import write_text
 
     write_text(output, text)
     sys.stderr.write(f"symkin: wrote {output}\n")
 
 
 def _cmd_robots(args) -> int:
-    from .robots import CATALOGUE
+    from .robots.serial import CATALOGUE
 
-    from . import parallel
+    from . import parallel as parallel
 
     rows = []
     for name, fn in sorted(CATALOGUE.items()):

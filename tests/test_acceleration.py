@@ -1,4 +1,4 @@
-"""Accelerations, J̇, J̇ q̇ and the Hessian (symkin.acceleration, symkin.hessian, symkin.program_dot).
+"""Accelerations, J̇, J̇ q̇ and the Hessian (symkin.kinematics.accelerations, symkin.kinematics.jacobian_derivatives, symkin.kinematics.derivative_programs).
 
 Tier 1: the planar 3R worked by hand -- its link accelerations, J̇, J̇ q̇
 and one Hessian block written out here -- and ``V̇ = J q̈ + J̇ q̇``
@@ -15,10 +15,10 @@ import sympy as sp
 from sympy import cos, sin
 
 from symkin import robots
-from symkin.program import Program
-from symkin.random_chains import random_dh_chain
-from symkin.result import ArrayResult
-from symkin.simplification import trig_equal
+from symkin.core.program import Program
+from symkin.robots.random_chains import random_dh_chain
+from symkin.core.results import ArrayResult
+from symkin.core.simplification import trig_equal
 
 from _slow import NUMERIC_SLOW_ARMS, slow_when
 
@@ -209,7 +209,7 @@ def test_bad_input_gets_clear_errors():
 @pytest.mark.slow  # compiles and exports J-dot and Hessian programs
 def test_compiled_and_exported_like_every_result(rng):
     """J̇ q̇ and the Hessian through the C backend equal the numpy backend; both export as C and Python."""
-    from symkin.codegen import c_code, python_code
+    from symkin.core.code_export import c_code, python_code
 
     arm = robots.puma560(numeric=True)
     Jdq, H = arm.jacobian_dot_rates(), arm.hessian()

@@ -28,7 +28,7 @@ from scipy.spatial.transform import Rotation
 
 import symkin
 from symkin import euler, robots
-from symkin.simplification import trig_equal
+from symkin.core.simplification import trig_equal
 
 from _slow import NUMERIC_SLOW_ARMS, slow_when
 

@@ -18,7 +18,7 @@ from symkin import (
     point_velocity,
     time_derivative,
 )
-from symkin.simplification import trig_reduce, trig_reduce_matrix
+from symkin.core.simplification import trig_reduce, trig_reduce_matrix
 
 pytestmark = pytest.mark.symbolic
 

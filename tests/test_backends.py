@@ -1,4 +1,4 @@
-"""The JAX, PyTorch and CasADi backends (symkin.backends) against the numpy backend.
+"""The JAX, PyTorch and CasADi backends (symkin.numeric.array_backends) against the numpy backend.
 
 Tier 2: for the catalogue's Jacobians (closed forms) and a long chain's
 program form, every backend equals the numpy backend to 1e-12 in float64
@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 from symkin import robots
-from symkin.random_chains import random_dh_chain
+from symkin.robots.random_chains import random_dh_chain
 from symkin.numeric import c_available
 
 pytestmark = [pytest.mark.numeric, pytest.mark.slow]  # imports JAX, PyTorch and CasADi; compiles CasADi's C
@@ -249,8 +249,8 @@ def test_the_xla_handler_refuses_what_it_was_not_built_for():
 
 
 def test_without_a_compiler_the_array_backends_run_their_element_wise_programs(rng, tmp_path, monkeypatch):
-    from symkin.backends import array_function
-    from symkin.cbuild import CompileError
+    from symkin.numeric.array_backends import array_function
+    from symkin.numeric.c_build import CompileError
     from symkin.numeric import NumericFunction
 
     arm = robots.planar_3r(numeric=True)
@@ -281,10 +281,10 @@ def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng, monkeypatch)
     lib = tmp_path / "ur5_jac.so"
     subprocess.run(["cc", "-O2", "-shared", "-fPIC", str(src), "-o", str(lib)], check=True)
     ext = ca.external(fc.name(), str(lib))
-    # symkin's own C export (symkin.codegen.write_c), compiled the same way and called through ctypes
+    # symkin's own C export (symkin.core.code_export.write_c), compiled the same way and called through ctypes
     import ctypes
 
-    from symkin.codegen import write_c
+    from symkin.core.code_export import write_c
 
     c_path, _ = write_c(str(tmp_path), "ur5_jacobian", [arm.coordinates], J, arm.parameters)
     so = tmp_path / "ur5_jacobian.so"
@@ -303,7 +303,7 @@ def test_casadi_codegen_agrees_with_symkins_c_export(tmp_path, rng, monkeypatch)
 
 
 def test_casadi_call_through_casadis_buffers_equals_the_c_backend(rng):
-    from symkin.backends import CasadiCall
+    from symkin.numeric.array_backends import CasadiCall
 
     arm = robots.ur5(numeric=True)
     Q, V = _batch(arm, rng, 6), rng.normal(size=(6, 6))
@@ -348,7 +348,7 @@ def test_importing_symkin_imports_no_backend_and_a_missing_one_names_its_extra(m
     code = "import symkin, sys; print([m for m in ('jax', 'torch', 'casadi', 'dask') if m in sys.modules])"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
-    import symkin.backends as backends
+    import symkin.numeric.array_backends as backends
 
     real = importlib.import_module
 

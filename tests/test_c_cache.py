@@ -22,7 +22,7 @@ import sympy as sp
 
 import symkin
 from symkin import CompileError
-from symkin.cbuild import cache_dir, compiler
+from symkin.numeric.c_build import cache_dir, compiler
 
 EXT = sysconfig.get_config_var("EXT_SUFFIX")
 

@@ -130,7 +130,7 @@ def test_robot_files_on_the_command_line(tmp_path):
     assert p.returncode == 0, p.stderr
     assert "sin(theta_5) = 0" in p.stdout
     from symkin import robots
-    from symkin.robotfile import to_toml
+    from symkin.io.robot_file import to_toml
     f = tmp_path / "arm.toml"
     f.write_text(to_toml(robots.planar_3r()))
     p = run("derive", str(f))

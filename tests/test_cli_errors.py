@@ -18,8 +18,8 @@ import sympy as sp
 
 import symkin
 from symkin import robots
-from symkin.coords import dot
-from symkin.robotfile import to_toml
+from symkin.core.coordinates import dot
+from symkin.io.robot_file import to_toml
 
 pytestmark = [pytest.mark.symbolic, pytest.mark.slow]  # `python -m symkin` in a subprocess, each test
 
@@ -76,7 +76,7 @@ def test_tip_chooses_the_branch(branched):
     assert right.returncode == 0, right.stderr
     assert "d_2" in right.stdout and "theta_2" not in right.stdout
     # the chain that --tip chose is the one the Python API builds with tip=
-    from symkin.robotfile import from_urdf
+    from symkin.io.robot_file import from_urdf
     T = from_urdf(str(branched), tip="right")
     assert f"[T] = {sp.sstr(T.transform(T.n_frames, 0).tolist())}" in right.stdout
 

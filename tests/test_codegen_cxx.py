@@ -10,7 +10,7 @@ import sympy as sp
 
 import symkin
 from symkin import coordinates, robots
-from symkin.codegen import c_code, write_c
+from symkin.core.code_export import c_code, write_c
 from conftest import EXACT_TOL
 
 pytestmark = [pytest.mark.numeric, pytest.mark.slow]  # gcc, clang, g++ on exported C

@@ -16,11 +16,11 @@ from sympy import cos, sin
 
 import symkin
 from symkin import robots
-from symkin.display import init_printing, lecture_latex, lecture_printer
+from symkin.report.jupyter import init_printing, lecture_latex, lecture_printer
 from symkin.parallel import four_bar
-from symkin.printing import quantity
-from symkin.result import MatrixResult
-from symkin.singular import SingularFamily, Singularity
+from symkin.core.latex import quantity
+from symkin.core.results import MatrixResult
+from symkin.core.singular_sets import SingularFamily, Singularity
 
 pytestmark = pytest.mark.symbolic
 

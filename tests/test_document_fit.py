@@ -22,9 +22,9 @@ import numpy as np
 import pytest
 
 from symkin import robots
-from symkin.derive import WHAT, euler_derivation, robot_derivation
-from symkin.printing import LectureLatexPrinter
-from symkin.texwidth import tex_width
+from symkin.report.derivations import WHAT, euler_derivation, robot_derivation
+from symkin.core.latex import LectureLatexPrinter
+from symkin.report.tex_width import tex_width
 
 pytestmark = [pytest.mark.symbolic, pytest.mark.slow]  # pdflatex, every robot x every --what
 
@@ -113,7 +113,7 @@ def test_euler_documents_with_steps_fit_the_page(seq, frame, intrinsic, tmp_path
 @pytest.mark.parametrize("name", ["four-bar", "five-bar", "3-rpr", "stewart"])
 def test_closed_mechanism_documents_fit_the_page(name, tmp_path):
     from symkin import parallel
-    from symkin.parallel_catalogue import get
+    from symkin.parallel.catalogue import get
 
     _fits(parallel.derivation(get(name)(), "all"), tmp_path, f"{name}_all")
 

@@ -55,9 +55,9 @@ def test_no_module_raises_a_bare_value_or_type_error():
 
 
 def test_the_old_module_paths_still_hold_the_moved_classes():
-    from symkin.cbuild import CompileError
-    from symkin.expressions import RobotFileError
-    from symkin.inverse import SingularConfigurationError
+    from symkin.numeric.c_build import CompileError
+    from symkin.io.grammar import RobotFileError
+    from symkin.kinematics.inverse import SingularConfigurationError
 
     assert (CompileError, RobotFileError, SingularConfigurationError) == (
         symkin.CompileError, symkin.RobotFileError, symkin.SingularConfigurationError)

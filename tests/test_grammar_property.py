@@ -1,6 +1,6 @@
 """Property tests of the robot-file grammar (Hypothesis).
 
-* Any name :func:`~symkin.expressions.check_name` accepts round-trips
+* Any name :func:`~symkin.io.grammar.check_name` accepts round-trips
   through TOML (robot and mechanism files), and so does any chain or link
   name (text fields are escaped).
 * Any random expression of the grammar parses to the same SymPy expression
@@ -18,14 +18,14 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import symkin
-from symkin.expressions import (FUNCTIONS, MAX_DEGREE, MAX_DEPTH, MAX_EXPR_CHARS, MAX_CONSTANT_DIGITS, MAX_NUMBER_DIGITS, MAX_NUMBER_EXPONENT,
+from symkin.io.grammar import (FUNCTIONS, MAX_DEGREE, MAX_DEPTH, MAX_EXPR_CHARS, MAX_CONSTANT_DIGITS, MAX_NUMBER_DIGITS, MAX_NUMBER_EXPONENT,
                                 MAX_POWER, MAX_TERMS, NAME_PATTERN, RESERVED_NAMES, RobotFileError, check_name, expr_text,
                                 expr_text_any, parse_expr)
-from symkin.filetext import toml_string
-from symkin.mechanismfile import from_toml as mechanism_from_toml
-from symkin.mechanismfile import to_toml as mechanism_to_toml
+from symkin.io.safe_text import toml_string
+from symkin.io.mechanism_file import from_toml as mechanism_from_toml
+from symkin.io.mechanism_file import to_toml as mechanism_to_toml
 from symkin.parallel import ClosedLoop
-from symkin.robotfile import from_toml, to_toml
+from symkin.io.robot_file import from_toml, to_toml
 
 pytestmark = [pytest.mark.symbolic, pytest.mark.slow]  # Hypothesis: hundreds of generated files per test
 

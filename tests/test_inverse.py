@@ -1,4 +1,4 @@
-"""Inverse velocity kinematics (symkin.inverse).
+"""Inverse velocity kinematics (symkin.kinematics.inverse).
 
 Tier 1: the planar 2R's inverse written out by hand; ``J^{-1} J = I``
 symbolically for the planar 3R. Tier 2: the closed-form joint rates
@@ -18,8 +18,8 @@ from sympy import cos, sin
 
 from symkin import robots
 from symkin.errors import ShapeError
-from symkin.inverse import DAMPING, InverseJacobian, JointRates, SingularConfigurationError
-from symkin.simplification import trig_equal
+from symkin.kinematics.inverse import DAMPING, InverseJacobian, JointRates, SingularConfigurationError
+from symkin.core.simplification import trig_equal
 
 from _slow import NUMERIC_SLOW_ARMS, slow_when
 
@@ -140,7 +140,7 @@ def test_manipulability_gradient_is_the_derivative(name, rng):
 
 @pytest.mark.slow  # the Hessian program of a 12-axis chain
 def test_long_chain_gradient_uses_the_program_hessian(rng):
-    from symkin.random_chains import random_dh_chain
+    from symkin.robots.random_chains import random_dh_chain
 
     ch = random_dh_chain(12, seed=2, numeric=True)
     iv = ch.inverse_velocity(backend="numpy")
@@ -173,7 +173,7 @@ def test_bad_input_gets_clear_errors():
 def test_numeric_fallback_frames_and_damping_types(rng):
     """A 9-axis chain (no closed form: the program's J at the configuration), an inverse formed in another
     frame of a planar arm, and numpy scalars as the damping."""
-    from symkin.random_chains import random_dh_chain
+    from symkin.robots.random_chains import random_dh_chain
 
     ch = random_dh_chain(9, seed=2, numeric=True)
     q = rng.uniform(-3, 3, 9)

@@ -5,8 +5,8 @@ import sympy as sp
 from sympy import cos, sin
 
 from symkin import FrameIndexError, ShapeError, UnknownSequenceError, coordinates, dot, robots, time_derivative
-from symkin.jacobians import compact_jacobian, determinant
-from symkin.simplification import trig_equal
+from symkin.kinematics.jacobian import compact_jacobian, determinant
+from symkin.core.simplification import trig_equal
 
 pytestmark = pytest.mark.symbolic
 
@@ -128,7 +128,7 @@ def test_analytical_jacobian_relation_to_geometric():
     ch = robots.stanford()
     Ja = ch.analytical_jacobian("ZYZ")
     E = sp.Matrix(euler_rate_matrix("ZYZ", Ja.angles, "space"))
-    from symkin.simplification import is_trig_zero
+    from symkin.core.simplification import is_trig_zero
     diff = E * Ja.matrix[3:, :] - Ja.geometric.matrix[3:, :]
     assert all(is_trig_zero(sp.fraction(sp.together(e))[0]) for e in diff)
     # and the Euler rows are not just copies of the angular rows

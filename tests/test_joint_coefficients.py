@@ -21,10 +21,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from symkin import SerialChain, coordinates
-from symkin.urdf import from_urdf
-from symkin.joints import Fixed, Link, Mimic, Prismatic, Revolute, transform
-from symkin.program import Program, statics_program
-from symkin.rotation import rot
+from symkin.io.urdf import from_urdf
+from symkin.model.joints import Fixed, Link, Mimic, Prismatic, Revolute, transform
+from symkin.core.program import Program, statics_program
+from symkin.spatial.rotations import rot
 
 from _fd import FD_ATOL, fd_along, fd_jacobian, fk_function
 

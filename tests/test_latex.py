@@ -6,7 +6,7 @@ from sympy import cos, sin
 
 import symkin
 from symkin import coordinates, dot, euler, latex, omega_body, omega_space, robots
-from symkin.printing import LectureLatexPrinter, compact_index, quantity
+from symkin.core.latex import LectureLatexPrinter, compact_index, quantity
 
 pytestmark = pytest.mark.symbolic
 

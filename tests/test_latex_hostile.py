@@ -27,9 +27,9 @@ from sympy import cos, sin
 
 import symkin
 from symkin import Derivation, dot
-from symkin.coords import Coordinate
-from symkin.derive import dh_table_latex, robot_derivation
-from symkin.printing import escape_math, escape_text, latex, name_latex, quantity
+from symkin.core.coordinates import Coordinate
+from symkin.report.derivations import dh_table_latex, robot_derivation
+from symkin.core.latex import escape_math, escape_text, latex, name_latex, quantity
 
 pytestmark = pytest.mark.symbolic
 

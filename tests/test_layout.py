@@ -1,4 +1,4 @@
-"""Fitting equations to the page (symkin.layout, symkin.texwidth) and the document options.
+"""Fitting equations to the page (symkin.report.layout, symkin.report.tex_width) and the document options.
 
 Tier 1/2 without TeX: every laid-out equation, read back row by row with its
 named intermediates substituted, is the expression it came from; every row's
@@ -14,10 +14,10 @@ import sympy as sp
 
 import symkin
 from symkin import Derivation, robots
-from symkin.derive import euler_derivation, robot_derivation
-from symkin.document import Tex
-from symkin.layout import Layout, entry_label
-from symkin.texwidth import tex_width
+from symkin.report.derivations import euler_derivation, robot_derivation
+from symkin.report.document import Tex
+from symkin.report.layout import Layout, entry_label
+from symkin.report.tex_width import tex_width
 
 from _slow import LONG_ARMS, slow_when
 

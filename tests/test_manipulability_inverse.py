@@ -31,11 +31,11 @@ import pytest
 import sympy as sp
 
 import symkin
-import symkin.inverse
+import symkin.kinematics.inverse
 from symkin import SerialChain, coordinates, robots
-from symkin.program import prefers_program
-from symkin.random_chains import random_dh_chain
-from symkin.statics import manipulability, manipulability_gradient
+from symkin.core.program import prefers_program
+from symkin.robots.random_chains import random_dh_chain
+from symkin.kinematics.statics import manipulability, manipulability_gradient
 
 from conftest import EXACT_TOL
 from _slow import NUMERIC_SLOW_ARMS
@@ -189,15 +189,15 @@ def test_task_and_rows_are_checked():
 
 @pytest.fixture
 def derivations(monkeypatch):
-    """Every call of symkin.inverse.inverse_jacobian (the derivation), as (frame, task)."""
+    """Every call of symkin.kinematics.inverse.inverse_jacobian (the derivation), as (frame, task)."""
     calls = []
-    original = symkin.inverse.inverse_jacobian
+    original = symkin.kinematics.inverse.inverse_jacobian
 
     def counting(chain, frame=None, task=None):
         calls.append((frame, task))
         return original(chain, frame, task)
 
-    monkeypatch.setattr(symkin.inverse, "inverse_jacobian", counting)
+    monkeypatch.setattr(symkin.kinematics.inverse, "inverse_jacobian", counting)
     return calls
 
 
@@ -246,13 +246,13 @@ def test_base_frame_inverse_is_the_rotated_compact_inverse(name, monkeypatch, rn
     Jc = arm.inverse_jacobian()
     assert Jc.frame != 0
     seen = []
-    original = symkin.inverse.simplify_with  # every simplification inverse.py asks for goes through it
+    original = symkin.kinematics.inverse.simplify_with  # every simplification inverse.py asks for goes through it
 
     def watching(simplifier, M, *args, **kw):
         seen.extend(sp.ImmutableMatrix(M))
         return original(simplifier, M, *args, **kw)
 
-    monkeypatch.setattr(symkin.inverse, "simplify_with", watching)
+    monkeypatch.setattr(symkin.kinematics.inverse, "simplify_with", watching)
     J0 = arm.inverse_jacobian(frame=0)
     coords = set(arm.coordinates)
     assert seen and not [e for e in seen if sp.denom(sp.together(e)).free_symbols & coords], \
@@ -274,7 +274,7 @@ def test_base_frame_inverse_is_the_rotated_compact_inverse(name, monkeypatch, rn
 # ---------------------------------------------------------------------------
 
 def _baxter_left_arm():
-    from symkin.robotfile import from_urdf
+    from symkin.io.robot_file import from_urdf
 
     dist = importlib.metadata.distribution("example-robot-data")   # test-only dependency
     hits = [f for f in dist.files or () if str(f).replace("\\", "/").endswith("robots/baxter_description/urdf/baxter.urdf")]

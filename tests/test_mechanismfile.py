@@ -6,9 +6,9 @@ import sys
 import pytest
 import sympy as sp
 
-from symkin.mechanismfile import from_toml, to_toml
+from symkin.io.mechanism_file import from_toml, to_toml
 from symkin.parallel import MechanismError, five_bar, four_bar, stewart_gough, three_rpr
-from symkin.robotfile import RobotFileError, load, parse_expr
+from symkin.io.robot_file import RobotFileError, load, parse_expr
 
 pytestmark = pytest.mark.symbolic
 

@@ -14,7 +14,7 @@ import sympy as sp
 
 import symkin
 from symkin import ShapeError, coordinates, robots
-from symkin.codegen import c_code, python_code, write_c, write_python
+from symkin.core.code_export import c_code, python_code, write_c, write_python
 from symkin.numeric import c_available
 from conftest import EXACT_TOL, FD_STEP, FD_TOL
 from _slow import NUMERIC_SLOW_ARMS, slow_when

@@ -36,7 +36,7 @@ from symkin.parallel import (
     stewart_gough,
     three_rpr,
 )
-from symkin.simplification import is_trig_zero, trig_equal
+from symkin.core.simplification import is_trig_zero, trig_equal
 
 pytestmark = pytest.mark.symbolic
 

@@ -3,7 +3,7 @@
 ``Program`` carries the chain's published parameters, so ``lambdify()``
 needs no ``params`` for a symbolic catalogue arm at any length, and statics
 of a long chain is ``τ = Jᵀ F`` on the Jacobian's program, lambdified as
-``f(q, wrench)`` like the closed :class:`symkin.statics.JointForces`.
+``f(q, wrench)`` like the closed :class:`symkin.kinematics.statics.JointForces`.
 
 References
 ----------
@@ -15,8 +15,8 @@ import pytest
 import sympy as sp
 
 from symkin import robots
-from symkin.program import Program
-from symkin.random_chains import random_dh_chain
+from symkin.core.program import Program
+from symkin.robots.random_chains import random_dh_chain
 
 from _slow import NUMERIC_SLOW_ARMS, slow_when
 

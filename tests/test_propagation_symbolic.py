@@ -5,7 +5,7 @@ import sympy as sp
 from sympy import cos, sin
 
 from symkin import SerialChain, coordinates, dot, robots, time_derivative, omega_space
-from symkin.simplification import trig_equal, trig_reduce_matrix
+from symkin.core.simplification import trig_equal, trig_reduce_matrix
 
 pytestmark = pytest.mark.symbolic
 

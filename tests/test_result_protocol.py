@@ -16,10 +16,11 @@ import pytest
 import sympy as sp
 
 import symkin
-from symkin import codegen, robots
-from symkin.document import Derivation
+from symkin import robots
+from symkin.core import code_export as codegen
+from symkin.report.document import Derivation
 from symkin.parallel import four_bar
-from symkin.result import MatrixResult
+from symkin.core.results import MatrixResult
 
 pytestmark = pytest.mark.symbolic
 

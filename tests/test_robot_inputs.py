@@ -32,9 +32,9 @@ import pinocchio as pin  # test extra: a hard requirement, never skipped
 import pytest
 import sympy as sp
 
-from symkin.expressions import RobotFileError
-from symkin.robotfile import from_toml, from_urdf, to_toml
-from symkin.urdf import SNAP_TOL, TINY, Snap, URDFChain
+from symkin.io.grammar import RobotFileError
+from symkin.io.robot_file import from_toml, from_urdf, to_toml
+from symkin.io.urdf import SNAP_TOL, TINY, Snap, URDFChain
 from _urdf_tree import chain_path
 
 pytestmark = pytest.mark.numeric

@@ -9,7 +9,7 @@ import sympy as sp
 
 import symkin
 from symkin import robots
-from symkin.robotfile import MAX_FILE_BYTES, RobotFileError, from_toml, from_urdf, load, parse_expr, to_toml
+from symkin.io.robot_file import MAX_FILE_BYTES, RobotFileError, from_toml, from_urdf, load, parse_expr, to_toml
 from conftest import EXACT_TOL
 from _slow import LONG_ARMS, slow_when
 

@@ -7,7 +7,7 @@ from hypothesis import given, settings, strategies as st
 from sympy import cos, sin
 
 from symkin import coordinates, dot, robots
-from symkin.simplification import count_ops_cse, cse, is_trig_zero, simplify, trig_reduce
+from symkin.core.simplification import count_ops_cse, cse, is_trig_zero, simplify, trig_reduce
 from conftest import EXACT_TOL
 
 pytestmark = pytest.mark.numeric

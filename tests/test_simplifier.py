@@ -2,7 +2,7 @@
 
 ``chain.with_simplify(f)`` gives a chain whose velocities, accelerations,
 Jacobians, J̇, Hessian, statics and inverse all go through ``f`` (through
-:func:`symkin.simplification.simplify_with`); ``None`` simplifies nothing,
+:func:`symkin.core.simplification.simplify_with`); ``None`` simplifies nothing,
 anywhere; an explicit ``simplify=`` argument means what it says.
 """
 

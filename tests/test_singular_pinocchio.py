@@ -54,7 +54,7 @@ from scipy.optimize import brentq
 
 import symkin
 from symkin import SingularFamily, robots
-from symkin.jacobians import ROW_NAMES
+from symkin.kinematics.jacobian import ROW_NAMES
 
 import pinocchio as pin  # test extra: a hard requirement, never skipped
 from _pinocchio_models import build_model

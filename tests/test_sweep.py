@@ -1,4 +1,4 @@
-"""Sweeps on Dask (symkin.sweep): a local cluster of 2 workers with a memory limit gives the in-memory answer.
+"""Sweeps on Dask (symkin.numeric.sweep): a local cluster of 2 workers with a memory limit gives the in-memory answer.
 
 Tier 2: the PUMA 560's |det J| over a grid of its three arm joints, chunked
 on a ``distributed.LocalCluster`` (2 worker processes, 1 thread each, a
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from symkin import robots
-from symkin.sweep import sweep
+from symkin.numeric.sweep import sweep
 
 pytestmark = [pytest.mark.numeric, pytest.mark.slow]  # a Dask cluster of worker processes
 

@@ -32,7 +32,7 @@ import sympy as sp
 
 import symkin
 from symkin import DependentRowsError, SerialChain, coordinates
-from symkin.urdf import from_urdf
+from symkin.io.urdf import from_urdf
 
 pytestmark = pytest.mark.numeric
 
@@ -136,7 +136,7 @@ def test_chain_singular_set_states_the_frame_of_its_rows(name):
     """The chain's set is taken where J is most compact; its rows are that frame's, and the text says so."""
     ch = _chain(name)
     s = ch.singularities()
-    C = symkin.jacobians.compact_jacobian(ch)
+    C = symkin.kinematics.jacobian.compact_jacobian(ch)
     assert s.frame == C.frame != 0
     assert s.description.endswith(f" in frame {C.frame}")
     rows = [C.row_names.index(r) for r in s.task]
@@ -188,7 +188,7 @@ def test_joint_rates_at_a_regular_point(name, rng):
     V = np.asarray(J.lambdify()(q), dtype=float) @ qd
     got = ch.joint_rates(V[rows], at=dict(zip(ch.coordinates, q)))
     np.testing.assert_allclose(got, qd, atol=INV_TOL)
-    with pytest.raises(symkin.inverse.SingularConfigurationError, match="sin"):
+    with pytest.raises(symkin.kinematics.inverse.SingularConfigurationError, match="sin"):
         ch.joint_rates(V[rows], at=dict(zip(ch.coordinates, [0.4, 0.0, -0.7][:ch.dof])))
 
 

@@ -26,12 +26,12 @@ import pytest
 import sympy as sp
 
 import symkin
-from symkin.expressions import FUNCTIONS, MAX_EXPR_CHARS, MAX_ROWS, RobotFileError, parse_expr
-from symkin.filetext import toml_string
-from symkin.mechanismfile import from_toml as mechanism_from_toml
-from symkin.mechanismfile import to_toml as mechanism_to_toml
+from symkin.io.grammar import FUNCTIONS, MAX_EXPR_CHARS, MAX_ROWS, RobotFileError, parse_expr
+from symkin.io.safe_text import toml_string
+from symkin.io.mechanism_file import from_toml as mechanism_from_toml
+from symkin.io.mechanism_file import to_toml as mechanism_to_toml
 from symkin.parallel import MechanismError, four_bar, stewart_gough
-from symkin.robotfile import from_toml, load, to_toml
+from symkin.io.robot_file import from_toml, load, to_toml
 
 pytestmark = pytest.mark.symbolic
 

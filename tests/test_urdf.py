@@ -29,9 +29,9 @@ import pinocchio as pin  # test extra: a hard requirement, never skipped
 import pytest
 import sympy as sp
 
-from symkin import robotfile
-from symkin.expressions import MAX_FILE_BYTES, RobotFileError
-from symkin.urdf import MAX_JOINTS, MAX_XML_DEPTH, SNAP_TOL, from_urdf
+from symkin.io import robot_file as robotfile
+from symkin.io.grammar import MAX_FILE_BYTES, RobotFileError
+from symkin.io.urdf import MAX_JOINTS, MAX_XML_DEPTH, SNAP_TOL, from_urdf
 from conftest import FD_STEP, FD_TOL
 from _urdf_tree import chain_path
 
@@ -428,8 +428,8 @@ CHILD_SECONDS = 3.0
 
 _CHILD = r"""
 import json, resource, sys, time
-from symkin.expressions import RobotFileError
-from symkin.urdf import from_urdf
+from symkin.io.grammar import RobotFileError
+from symkin.io.urdf import from_urdf
 try:
     with open("/proc/self/statm") as fh:
         vm = int(fh.read().split()[0]) * resource.getpagesize()
@@ -501,7 +501,7 @@ def test_mimic_statics_agree_with_the_jacobian(tmp_path, rng):
     """τ = Jᵀ F and the inward recursion agree on a chain with a mimic joint (its effort counts k times)."""
     import sympy as sp
     import symkin
-    from symkin.robotfile import from_urdf
+    from symkin.io.robot_file import from_urdf
 
     p = tmp_path / "mimic2.urdf"
     p.write_text(_MIMIC_STATICS)

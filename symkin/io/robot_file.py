@@ -1,0 +1,385 @@
+r"""Robot files: DH tables in TOML, serial chains from URDF. Data, never code.
+
+A robot file is parsed by a small grammar (:mod:`symkin.io.grammar`) --
+numbers, ``pi``, names, ``+ - * /`` and parentheses -- into SymPy objects
+built directly; no ``eval``, ``exec`` or ``sympify`` ever sees the file's
+text. Files larger than :data:`MAX_FILE_BYTES`, more than
+:data:`~symkin.io.grammar.MAX_ROWS` rows, expressions longer than
+:data:`MAX_EXPR_CHARS`, nested deeper than :data:`MAX_DEPTH` or expanding
+beyond :data:`~symkin.io.grammar.MAX_TERMS`, numbers out of range, invalid,
+reserved (``pi``, ``E``, ``I``...) or duplicate names, mistyped or unused
+variables, XML with a DTD or entities, unknown keys, and chains that are
+not serial are refused with a :class:`RobotFileError` that names the file,
+the row and the problem.
+
+Angles are in radians: a DH angle constant (``alpha``, the constant part of
+``theta``, or the value of a parameter used only in angles) larger than
+:data:`MAX_ANGLE` = 2π in magnitude is refused at load time -- ``alpha =
+90`` looks like degrees, and ``sin(90)`` kept exact would stall every
+simplification for minutes. A file in degrees says ``angles = "degrees"``:
+every number of ``alpha`` and ``theta`` (and the values of parameters used
+only there) is then converted exactly, ``90`` to ``pi/2``, ``12.34`` to
+``617*pi/9000``; such a file may not use ``pi`` in an angle. Joint
+coordinates, and parameters given no value, are the user's: they are never
+scaled.
+
+TOML layout::
+
+    name = "planar-2r"
+    convention = "modified"            # or "standard"
+    angles = "radians"                 # or "degrees" (alpha, theta offsets)
+    variables = ["theta_1", "theta_2"] # joint coordinates, each in one row's theta or d
+    positive = ["l_1", "l_2"]          # parameters known to be > 0
+    real = []                          # other parameters (optional: undeclared names are real)
+
+    [values]                           # published parameter values (optional)
+    l_1 = 1
+    l_2 = "1/2"
+
+    [[rows]]                           # one per frame; keys alpha, a, d, theta, joint, name
+    theta = "theta_1"
+    [[rows]]
+    a = "l_1"
+    theta = "theta_2"
+    [[rows]]
+    a = "l_2"
+    name = "Tool"
+
+Examples
+--------
+>>> from symkin import robots
+>>> from symkin.io.robot_file import to_toml, from_toml
+>>> arm = robots.planar_3r()
+>>> back = from_toml(to_toml(arm))
+>>> back.links == arm.links and back.parameters == arm.parameters
+True
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+
+import sympy as sp
+
+from ..chain import SerialChain
+from ..core.coordinates import Coordinate
+from ..errors import DHError
+from .grammar import (FUNCTIONS, MAX_DEPTH, MAX_EXPR_CHARS, MAX_FILE_BYTES, MAX_POWER, MAX_ROWS, RobotFileError, check_name, expr_text, parse_expr, show_text, tokenize)
+from .safe_text import load_toml, name_list, read_text, toml_string
+
+__all__ = ["RobotFileError", "parse_expr", "from_toml", "to_toml", "load", "from_urdf",
+           "MAX_FILE_BYTES", "MAX_EXPR_CHARS", "MAX_DEPTH", "MAX_ANGLE"]
+
+# The grammar, its limits and RobotFileError live in symkin.io.grammar (shared with
+# symkin.io.mechanism_file); they are imported here so ``symkin.io.robot_file.parse_expr``,
+# ``RobotFileError``, ``FUNCTIONS``, ``MAX_POWER`` and the MAX_* limits keep working.
+
+_TOP_KEYS = {"name", "convention", "angles", "variables", "positive", "real", "values", "rows"}
+_ROW_KEYS = {"alpha", "a", "d", "theta", "joint", "name"}
+_EXPR_KEYS = ("alpha", "a", "d", "theta")
+_ANGLE_KEYS = ("alpha", "theta")
+
+#: Largest magnitude of a DH angle constant in radians (``alpha``, a
+#: ``theta`` offset): anything larger is taken for degrees and refused.
+MAX_ANGLE = 2 * sp.pi
+
+
+# ---------------------------------------------------------------------------
+# TOML
+# ---------------------------------------------------------------------------
+
+def _names(value) -> list[str]:
+    """The names a row entry uses, ``pi`` aside (``[]`` for text :func:`parse_expr` will refuse)."""
+    try:
+        toks = tokenize(value) if isinstance(value, str) and len(value) <= MAX_EXPR_CHARS else []
+    except RobotFileError:
+        return []
+    return [t for k, t in toks if k == "name" and t != "pi"]
+
+
+def _typo(where, i, key, text, name, variables, unused):
+    """The error for an undeclared ``name`` in row ``i``'s theta or d that resembles a variable, else None."""
+    near = difflib.get_close_matches(name, unused, n=1) or difflib.get_close_matches(name, variables, n=1)
+    if not near:
+        return None
+    entry = f"{key} = {name!r}" if text.strip() == name else f"{key} = {show_text(text)}: {name!r}"
+    return RobotFileError(f"{where}: row {i}: {entry} is not a variable; did you mean {near[0]!r}? "
+                          "(declare it in `values`, `positive` or `real` if it is a constant)")
+
+
+def _degrees_hint(const) -> str:
+    """``write pi/2 or set ...``: the radians of ``const`` read as degrees."""
+    try:
+        text = expr_text(const * sp.pi / 180)
+    except RobotFileError:
+        text = f"({expr_text(const)})*pi/180"
+    return f'write {text} or set `angles = "degrees"`'
+
+
+def _angle(value, text, where, angles):
+    """An angle entry (``alpha``, ``theta``) checked against :data:`MAX_ANGLE`, or converted from degrees."""
+    if value.free_symbols:
+        const, rest = value.as_independent(*value.free_symbols, as_Add=True)
+    else:
+        const, rest = value, sp.Integer(0)
+    shown = f"{where} = {show_text(text)}"
+    if angles == "degrees":
+        if value.has(sp.pi):
+            raise RobotFileError(f'{shown} uses pi, but the file says angles = "degrees"; write the angle in degrees')
+        return rest + const * sp.pi / 180
+    if const.is_number and bool(abs(const) > MAX_ANGLE):
+        if const.has(sp.pi):
+            raise RobotFileError(f"{shown} is larger than 2*pi in magnitude; take a multiple of 2*pi off it")
+        raise RobotFileError(f"{shown} looks like degrees (larger than 2*pi in magnitude); {_degrees_hint(const)}")
+    return value
+
+
+def from_toml(source, name: str | None = None) -> SerialChain:
+    """Read a chain from TOML text or a ``.toml`` path (see the module docstring).
+
+    Names a row uses that are not ``variables`` are parameters: positive if
+    listed under ``positive``, real otherwise. Every variable must be the
+    joint coordinate of exactly one row, and an undeclared name in a
+    ``theta`` or ``d`` that resembles a variable (by :mod:`difflib`) is
+    taken for a typo: declare real parameters such as ``d_2`` next to a
+    variable ``d_3`` under ``positive``, ``real`` or ``values``. Angles are
+    radians, or degrees with ``angles = "degrees"`` (see the module
+    docstring): in radians, an angle constant larger than 2π in magnitude
+    is refused as degrees.
+
+    Parameters
+    ----------
+    source : str, os.PathLike or bytes
+        TOML text or a path.
+    name : str, optional
+        The file's name, used in error messages.
+
+    Returns
+    -------
+    SerialChain
+        The chain, with the ``values`` as its ``parameters``.
+
+    Raises
+    ------
+    RobotFileError
+        For unknown keys, invalid, reserved or duplicate names, a mistyped
+        or unused variable, bad or too large expressions, out-of-range
+        numbers, more than :data:`~symkin.io.grammar.MAX_ROWS` rows, an
+        angle larger than 2π (degrees without ``angles = "degrees"``),
+        ``pi`` in a file in degrees.
+
+    Examples
+    --------
+    >>> from symkin.io.robot_file import from_toml
+    >>> arm = from_toml('''variables = ["q_1", "q_2"]
+    ... positive = ["l"]
+    ... [[rows]]
+    ... theta = "q_1"
+    ... [[rows]]
+    ... a = "l"
+    ... theta = "q_2"''')
+    >>> arm.kinds, arm.coordinates
+    (('R', 'R'), (q_1, q_2))
+    >>> from_toml('''variables = ["q_1", "q_2"]
+    ... [[rows]]
+    ... theta = "q_1"
+    ... [[rows]]
+    ... theta = "q2"''', "arm.toml")
+    Traceback (most recent call last):
+    ...
+    symkin.RobotFileError: arm.toml: row 2: theta = 'q2' is not a variable; did you mean 'q_2'? (declare it in `values`, `positive` or `real` if it is a constant)
+    >>> from_toml('''variables = ["q_1"]
+    ... [[rows]]
+    ... alpha = 90
+    ... theta = "q_1"''', "iiwa.toml")
+    Traceback (most recent call last):
+    ...
+    symkin.RobotFileError: iiwa.toml: row 1: alpha = 90 looks like degrees (larger than 2*pi in magnitude); write pi/2 or set `angles = "degrees"`
+    >>> from_toml('''angles = "degrees"
+    ... variables = ["q_1"]
+    ... [[rows]]
+    ... alpha = -90
+    ... theta = "q_1 + 45"''').links[0].dh
+    ('modified', -pi/2, 0, 0, q_1 + pi/4)
+    """
+    where = name or "robot file"
+    data = load_toml(source, where, _TOP_KEYS)
+    declared = {key: name_list(data, key, where) for key in ("variables", "positive", "real")}
+    variables, positive = declared["variables"], set(declared["positive"])
+    for a, b in (("variables", "positive"), ("variables", "real"), ("positive", "real")):
+        both = sorted(set(declared[a]) & set(declared[b]))
+        if both:
+            what = "a variable and a parameter" if a == "variables" else "positive and real"
+            raise RobotFileError(f"{where}: {both[0]!r} is declared both {what}")
+    rows = data.get("rows")
+    if not isinstance(rows, list) or not rows or not all(isinstance(r, dict) for r in rows):
+        raise RobotFileError(f"{where}: needs a non-empty array of tables [[rows]]")
+    if len(rows) > MAX_ROWS:
+        raise RobotFileError(f"{where}: {len(rows)} rows, more than MAX_ROWS = {MAX_ROWS}")
+    values = data.get("values", {})
+    if not isinstance(values, dict):
+        raise RobotFileError(f"{where}: 'values' must be a table")
+    title, convention = data.get("name", name or "robot"), data.get("convention", "modified")
+    if not isinstance(title, str):
+        raise RobotFileError(f"{where}: 'name' must be a string")
+    if convention not in ("modified", "standard"):
+        raise RobotFileError(f"{where}: convention must be \"modified\" or \"standard\", not {show_text(convention)}")
+    angles = data.get("angles", "radians")
+    if angles not in ("radians", "degrees"):
+        raise RobotFileError(f"{where}: angles must be \"radians\" or \"degrees\", not {show_text(angles)}")
+    symbols = {v: Coordinate(v) for v in variables}
+    for p in (*declared["positive"], *declared["real"], *(check_name(k, f"{where}: values") for k in values)):
+        symbols.setdefault(p, sp.Symbol(p, positive=True) if p in positive else sp.Symbol(p, real=True))
+    in_joints = {n for r in rows for k in ("theta", "d") for n in _names(r.get(k))}
+    unused = [v for v in variables if v not in in_joints]
+    used = set()
+    # every other name a row uses is a real parameter -- unless it looks like a mistyped variable
+    for i, r in enumerate(rows, start=1):
+        bad = sorted(set(r) - _ROW_KEYS)
+        if bad:
+            raise RobotFileError(f"{where}: row {i}: unknown key {show_text(bad[0])}; "
+                                 f"allowed keys are {', '.join(sorted(_ROW_KEYS))}")
+        for k in _EXPR_KEYS:
+            for n in _names(r.get(k)):
+                used.add(n)
+                if n not in symbols:
+                    check_name(n, f"{where}: row {i}: {k}")
+                    typo = k in ("theta", "d") and _typo(where, i, k, r[k], n, variables, unused)
+                    if typo:
+                        raise typo
+                    symbols[n] = sp.Symbol(n, real=True)
+    out_rows, frames = [], {}
+    for i, r in enumerate(rows, start=1):
+        row = {}
+        for k, v in r.items():
+            if k in ("joint", "name"):
+                if not isinstance(v, str):
+                    raise RobotFileError(f"{where}: row {i}: {k} must be a string")
+                if k == "name" and v and frames.setdefault(v, i) != i:
+                    raise RobotFileError(f"{where}: row {i}: name {show_text(v)} is also the name of row {frames[v]}")
+                row[k] = v
+            else:
+                row[k] = parse_expr(v, symbols, f"{where}: row {i}: {k}")
+                if k in _ANGLE_KEYS:
+                    row[k] = _angle(row[k], v, f"{where}: row {i}: {k}", angles)
+        out_rows.append(row)
+    for v in variables:
+        users = [i for i, row in enumerate(out_rows, start=1)
+                 if any(symbols[v] in row[k].free_symbols for k in _EXPR_KEYS if k in row)]
+        if len(users) != 1:
+            rule = "each variable is the theta or d of exactly one row"
+            raise RobotFileError(f"{where}: variable {v!r} is used by no row ({rule})" if not users else
+                                 f"{where}: variable {v!r} is used by rows {users[0]} and {users[1]} ({rule})")
+    in_angles = {n for r in rows for k in _ANGLE_KEYS for n in _names(r.get(k))}
+    in_lengths = {n for r in rows for k in ("a", "d") for n in _names(r.get(k))}
+    params = {}
+    for k, v in values.items():
+        if k not in used and k not in positive | set(declared["real"]):
+            raise RobotFileError(f"{where}: value given for {k!r}, which is not a parameter of the rows")
+        if k in variables:
+            raise RobotFileError(f"{where}: value given for {k!r}, which is a variable, not a parameter")
+        value = parse_expr(v, {}, f"{where}: values.{k}")
+        if k in in_angles and k in in_lengths and angles == "degrees":
+            raise RobotFileError(f'{where}: values.{k}: {k!r} is used both in an angle and in a length, '
+                                 'so its value has no one unit; with angles = "degrees" give them separate parameters')
+        if k in in_angles and k not in in_lengths:   # an angle: degrees converted, radians checked
+            value = _angle(value, v, f"{where}: values.{k}", angles)
+        params[symbols[k]] = value
+    try:
+        return SerialChain.from_dh(out_rows, convention, name=title, parameters=params)
+    except DHError as exc:
+        raise RobotFileError(f"{where}: {exc}") from None
+
+
+def to_toml(chain: SerialChain) -> str:
+    """Write a DH chain as TOML that :func:`from_toml` reads back identically.
+
+    Parameters that are not positive are listed under ``real`` (so none is
+    taken for a mistyped variable); text fields are escaped TOML strings.
+
+    Parameters
+    ----------
+    chain : SerialChain
+        A chain built from DH rows.
+
+    Returns
+    -------
+    str
+        The TOML text.
+
+    Raises
+    ------
+    RobotFileError
+        For chains not built from DH rows (e.g. from URDF), or names or
+        expressions the file grammar cannot express.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.io.robot_file import to_toml
+    >>> print(to_toml(robots.planar_2r()).splitlines()[2])
+    variables = ["theta_1", "theta_2"]
+    """
+    if any(link.dh is None for link in chain.links):
+        raise RobotFileError("only chains built from DH rows can be written as TOML")
+    conv = chain.links[0].dh[0]
+    variables = [check_name(str(q), "to_toml: variables") for q in chain.coordinates]
+    params = set(chain.parameters)
+    for link in chain.links:
+        for e in link.dh[1:]:
+            params |= {s for s in sp.sympify(e).free_symbols if not isinstance(s, Coordinate)}
+    positive = sorted(check_name(s.name, "to_toml: parameters") for s in params if s.is_positive)
+    real = sorted(check_name(s.name, "to_toml: parameters") for s in params if not s.is_positive)
+    lines = [f"name = {toml_string(chain.name)}", f'convention = "{conv}"',
+             "variables = [" + ", ".join(f'"{v}"' for v in variables) + "]",
+             "positive = [" + ", ".join(f'"{p}"' for p in positive) + "]"]
+    if real:
+        lines.append("real = [" + ", ".join(f'"{p}"' for p in real) + "]")
+    lines.append("")
+    if chain.parameters:
+        lines.append("[values]")
+        for k in sorted(chain.parameters, key=lambda s: s.name):
+            lines.append(f'{k.name} = "{expr_text(sp.sympify(chain.parameters[k]))}"')
+        lines.append("")
+    for link in chain.links:
+        _, alpha, a, d, theta = link.dh
+        lines.append("[[rows]]")
+        for key, val in (("alpha", alpha), ("a", a), ("d", d), ("theta", theta)):
+            if val != 0:
+                lines.append(f'{key} = "{expr_text(val)}"')
+        lines.append(f'joint = "{link.kind}"')
+        if link.name:
+            lines.append(f"name = {toml_string(link.name)}")
+        lines.append("")
+    return "\n".join(lines)
+
+
+# URDF: see symkin.io.urdf
+
+from .urdf import from_urdf  # noqa: E402  (re-exported)
+
+
+def load(path) -> SerialChain:
+    """Load a robot file by extension: ``.toml`` (a serial DH chain, or a
+    closed-loop mechanism when it says ``kind = "closed-loop"``) or ``.urdf``.
+
+    Raises
+    ------
+    RobotFileError
+        For another extension or a bad file; ``OSError`` if it cannot be read.
+    """
+    p = os.fspath(path)
+    if not os.path.exists(p):
+        raise OSError(f"no such robot file: {p!r}")
+    ext = os.path.splitext(p)[1].lower()
+    if ext == ".toml":
+        text = read_text(p)
+        if re.search(r'^\s*kind\s*=\s*"closed-loop"', text, re.MULTILINE):
+            from .mechanism_file import from_toml as mechanism_from_toml
+            return mechanism_from_toml(text, name=os.path.basename(p))
+        return from_toml(text, name=os.path.basename(p))
+    if ext in (".urdf", ".xml"):
+        return from_urdf(os.fspath(p))
+    raise RobotFileError(f"{p}: unknown robot file type {ext!r}; expected .toml or .urdf")

@@ -1,0 +1,573 @@
+r"""Serial chains from URDF files: data, never code.
+
+A URDF is read with :mod:`xml.etree.ElementTree` after refusing anything that
+could make the parser do more than read the text: a DTD or entity
+declaration (entity expansion, external entities), more than
+:data:`~symkin.io.grammar.MAX_FILE_BYTES` bytes, elements nested deeper
+than :data:`MAX_XML_DEPTH`. Numbers go through :func:`float` and a bound
+(:data:`MAX_ABS_NUMBER`, finite, at most :data:`MAX_NUMBER_CHARS`
+characters, exponent within :data:`MAX_EXPONENT`) before they become exact
+rationals; nothing in the file is evaluated or sympified.
+
+The file must describe a tree: every link and joint named, names unique,
+one root link, every link reachable from it, at most :data:`MAX_JOINTS`
+joints and :data:`MAX_LINKS` links. The chain is the path from the root to
+the single leaf, or to the link ``tip`` where the tree branches. A joint
+with ``<mimic joint="j" multiplier="m" offset="o"/>`` moves by
+``m·q_j + o``: it has no coordinate of its own (a
+:class:`~symkin.model.joints.Mimic` step), so the Jacobian has no column for it
+and ``q_j``'s column includes its motion. Every refusal is a one-line
+:class:`~symkin.io.grammar.RobotFileError` naming the joint or link.
+
+Decimal angles and offsets
+--------------------------
+Exported URDFs write π/2 as ``1.5708``, ``1.570796``, ``1.57079632679``
+(ROS's 12 digits) or ``1.5707963267948966``, and π as ``3.14159``. Read
+exactly, each is a rational whose sine and cosine are neither exact nor
+small: ``cos(1.5708)`` is ``-3.7e-6``, not 0. Measured on
+``tests/data/urdf_decimal/iiwa_like_7axis.urdf``: read exactly, its
+forward kinematics has about 22,000 operations and takes 12 s, and its
+Jacobian runs past two minutes; snapped, 1,500 operations in 0.3 s. So,
+by default (``snap=True``):
+
+* an ``rpy`` angle (and a revolute ``<mimic>`` offset) within
+  :data:`SNAP_TOL` = 1e-4 rad of a multiple of π/4 is taken as that exact
+  multiple (``1.5708`` → π/2, ``-0.7854`` → -π/4, ``3.14159`` → π).
+  Why 1e-4: an angle rounded to 4 decimals is within 5e-5 of its value
+  (``1.5708`` is 3.7e-6 from π/2, ``3.14159`` 2.7e-6 from π, ``0.7854``
+  1.8e-6 from π/4, ``-1.570796`` 3.3e-7 from -π/2); 1e-4 covers that twice
+  over, while the multiples of π/4 are 0.785 apart, so only an angle
+  within 0.006° of a multiple of 45° is taken for it. Snapping moves the
+  frame by at most 1e-4 rad (0.1 mm at 1 m). Three decimals (``1.571``,
+  2.0e-4 from π/2) are not snapped by default: pass ``snap=1e-3``. Other
+  angles (``0.2618``, 15°) stay as written: their sines and cosines
+  become 17-digit floats, which keeps expressions small.
+* an ``xyz`` offset, ``axis`` component or prismatic ``<mimic>`` offset
+  smaller than :data:`TINY` = 1e-9 in magnitude (a nanometre) is 0: such
+  values are the rounding residue of exporters (``L·cos(1.57079632679)``
+  ≈ 5e-12·L), never geometry, and kept they add a term to every entry.
+  Other lengths are never snapped: ``0.4318`` stays the exact rational
+  2159/5000.
+
+Every value changed is reported: the chain :func:`from_urdf` returns is a
+:class:`URDFChain` whose ``snapped`` lists one :class:`Snap` ``(joint,
+field, given, exact)`` per value, in chain order. ``snap=False`` reads
+every number exactly as written (nothing snapped or zeroed);
+``snap=<tolerance>`` (radians, below π/8) changes the tolerance.
+
+Examples
+--------
+>>> from symkin.io.urdf import from_urdf
+>>> arm = from_urdf('''<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+...   <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 0 1"/>
+...     <origin xyz="1 0 0"/><mimic joint="j1" multiplier="-1"/></joint></robot>''')
+>>> arm.kinds, arm.coordinates
+(('R', 'mimic'), (theta_1,))
+>>> arm.jacobian().matrix[:2, :].T
+Matrix([[-sin(theta_1), cos(theta_1)]])
+>>> bent = from_urdf('''<robot name="r"><link name="a"/><link name="b"/>
+...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+...     <origin xyz="0.4318 -2.04e-11 0" rpy="1.5708 0 0"/></joint></robot>''')
+>>> bent.links[0].pre
+Matrix([
+[1, 0,  0, 2159/5000],
+[0, 0, -1,         0],
+[0, 1,  0,         0],
+[0, 0,  0,         1]])
+>>> for s in bent.snapped:
+...     print(s)
+joint 'j1' xyz[1]: -2.04e-11 -> 0
+joint 'j1' rpy[0]: 1.5708 -> pi/2
+>>> from_urdf('''<robot name="r"><link name="a"/><link name="b"/>
+...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+...     <origin rpy="1.5708 0 0"/></joint></robot>''', snap=False).links[0].pre[1, 1]
+-3.6732051...e-6
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import NamedTuple
+
+import sympy as sp
+
+from ..chain import Fixed, Link, Prismatic, Revolute, SerialChain, transform
+from ..core.coordinates import Coordinate
+from ..errors import DHError
+from .grammar import MAX_FILE_BYTES, RobotFileError
+from .safe_text import read_text
+from ..model.joints import Mimic
+from ..spatial.rotations import rot_x, rot_y, rot_z
+
+__all__ = ["from_urdf", "URDFChain", "Snap", "SNAP_TOL", "SNAP_STEP", "TINY", "MAX_JOINTS", "MAX_LINKS",
+           "MAX_XML_DEPTH", "MAX_ABS_NUMBER", "MAX_NUMBER_CHARS", "MAX_EXPONENT", "MAX_FILE_BYTES"]
+
+#: Most ``<joint>`` elements a URDF may hold (a chain of 200 joints already
+#: takes minutes of symbolic work; real arms and hands have a few dozen).
+MAX_JOINTS = 200
+#: Most ``<link>`` elements a URDF may hold.
+MAX_LINKS = MAX_JOINTS + 1
+#: Deepest element nesting (a URDF needs about 6: robot/link/visual/geometry/mesh).
+MAX_XML_DEPTH = 64
+#: Largest magnitude of a number in ``xyz``, ``rpy``, ``axis`` or ``<mimic>`` (metres, radians).
+MAX_ABS_NUMBER = 1e6
+#: Longest number text (``-1.2246467991473532e-16`` has 23 characters).
+MAX_NUMBER_CHARS = 64
+#: Largest decimal exponent written in a number (``1e-400`` is refused, not read as 0).
+MAX_EXPONENT = 308
+
+#: Below this, a sine or cosine of a file's angle is taken as exactly 0 or ±1
+#: (1.5707963267948966 has cos = 6e-17: rounding, not geometry).
+ROUND_TO_EXACT = 1e-15
+
+#: The angles decimals are snapped to: the multiples of π/4.
+SNAP_STEP = sp.pi / 4
+#: Default snap tolerance (radians): an ``rpy`` angle or revolute ``<mimic>``
+#: offset within it of a multiple of :data:`SNAP_STEP` is that multiple. Four
+#: decimals are within 5e-5 of the value (``1.5708`` is 3.7e-6 from π/2,
+#: ``3.14159`` 2.7e-6 from π); the multiples are 0.785 apart.
+SNAP_TOL = 1e-4
+#: While snapping, an ``xyz``, ``axis`` or prismatic ``<mimic>`` offset number
+#: below this magnitude (metres: a nanometre) is 0 -- exporters' residue
+#: (``L·cos(1.57079632679)`` ≈ 5e-12·L), not geometry.
+TINY = 1e-9
+
+
+class Snap(NamedTuple):
+    """One number of a URDF that :func:`from_urdf` read as an exact value other than its decimal.
+
+    Attributes
+    ----------
+    joint : str
+        The joint's name.
+    field : str
+        ``"rpy[0]"`` … ``"rpy[2]"``, ``"xyz[0]"`` … ``"xyz[2]"``, ``"axis[0]"``
+        … ``"axis[2]"`` or ``"mimic offset"``.
+    given : str
+        The number as the file writes it.
+    exact : sympy.Expr
+        The value used: a multiple of π/4 (angles) or 0 (tiny offsets).
+    """
+
+    joint: str
+    field: str
+    given: str
+    exact: sp.Expr
+
+    def __str__(self):
+        return f"joint {_show(self.joint)} {self.field}: {self.given} -> {self.exact}"
+
+
+@dataclass(frozen=True, eq=False, repr=False)   # SerialChain's own repr
+class URDFChain(SerialChain):
+    """The :class:`~symkin.chain.SerialChain` read from a URDF, with the numbers snapped on the way.
+
+    Attributes
+    ----------
+    snapped : tuple of Snap
+        Every number read as an exact value other than its decimal, joint by
+        joint along the chain, each joint's ``xyz``, ``rpy``, ``axis`` and
+        ``<mimic>`` offset in that order (empty with ``snap=False``). Chains derived
+        from this one (``with_simplify``, ``subs``) are plain chains without it.
+    """
+
+    snapped: tuple = ()
+
+_MOVING = {"revolute": "R", "continuous": "R", "prismatic": "P"}
+_TYPES = ("revolute", "continuous", "prismatic", "fixed")
+_NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d+))?")
+_XACRO = "{http://www.ros.org/wiki/xacro}"
+
+
+def _show(name) -> str:
+    """``repr`` of a name from the file, cut short (messages stay one line)."""
+    r = repr(name)
+    return r if len(r) <= 60 else r[:57] + "...'"
+
+
+# ---------------------------------------------------------------------------
+# XML and numbers
+# ---------------------------------------------------------------------------
+
+def _parse_xml(text: str):
+    if re.search(r"<!\s*(DOCTYPE|ENTITY)", text, re.IGNORECASE):
+        raise RobotFileError("URDF with a DTD or entity declarations is refused (entity expansion)")
+    parser = ET.XMLPullParser(events=("start", "end"))
+    root, depth, step = None, 0, 1 << 16
+    try:
+        for k in range(0, len(text), step):
+            parser.feed(text[k:k + step])
+            for event, elem in parser.read_events():
+                if event == "end":
+                    depth -= 1
+                    continue
+                depth += 1
+                root = elem if root is None else root
+                if depth > MAX_XML_DEPTH:
+                    raise RobotFileError(f"URDF elements nested deeper than {MAX_XML_DEPTH} (<{elem.tag}>)")
+        parser.close()
+    except ET.ParseError as exc:
+        raise RobotFileError(f"URDF is not well-formed XML: {exc}") from None
+    if root is None:
+        raise RobotFileError("URDF is empty: no <robot> element")
+    return root
+
+
+def _number(tok: str, where: str) -> sp.Rational:
+    """The exact rational of a decimal, after bounding it as a float."""
+    if len(tok) > MAX_NUMBER_CHARS:
+        raise RobotFileError(f"{where}: a number longer than {MAX_NUMBER_CHARS} characters ({_show(tok)})")
+    m = _NUMBER.fullmatch(tok)
+    try:
+        x = float(tok)
+    except ValueError:
+        x = None
+    if x is not None and not math.isfinite(x) and (m is None or m.group(1) is None):
+        raise RobotFileError(f"{where}: {_show(tok)} is not a finite number")
+    if m is None:
+        raise RobotFileError(f"{where}: {_show(tok)} is not a number")
+    if not math.isfinite(x) or abs(x) > MAX_ABS_NUMBER or (m.group(1) and abs(int(m.group(1))) > MAX_EXPONENT):
+        raise RobotFileError(f"{where}: {_show(tok)} is out of range (|x| <= {MAX_ABS_NUMBER:g}, "
+                             f"exponent within ±{MAX_EXPONENT})")
+    f = Fraction(tok)
+    return sp.Rational(f.numerator, f.denominator)
+
+
+def _numbers(text, n, where):
+    """``[(exact rational, text)]`` of ``n`` numbers."""
+    parts = (text or "").split()
+    if len(parts) != n:
+        raise RobotFileError(f"{where}: expected {n} numbers, got {_show(text)}")
+    return [(_number(p, where), p) for p in parts]
+
+
+class _Snapper:
+    """Snaps a file's angles to multiples of π/4 within ``tol`` and tiny lengths to 0, recording each change."""
+
+    def __init__(self, tol):
+        self.tol, self.changes = tol, []
+
+    def angle(self, x, text, joint, fld):
+        if self.tol is None or x == 0:
+            return x
+        k = round(float(x / SNAP_STEP))
+        exact = k * SNAP_STEP
+        if abs(float(x - exact)) > self.tol:
+            return x
+        self.changes.append(Snap(joint, fld, text, exact))
+        return exact
+
+    def length(self, x, text, joint, fld):
+        if self.tol is None or x == 0 or abs(x) >= TINY:
+            return x
+        self.changes.append(Snap(joint, fld, text, sp.Integer(0)))
+        return sp.Integer(0)
+
+    def vector(self, pairs, joint, fld, kind):
+        snap = self.angle if kind == "angle" else self.length
+        return [snap(x, t, joint, f"{fld}[{i}]") for i, (x, t) in enumerate(pairs)]
+
+
+def _snap_tolerance(snap, snap_pi, tol):
+    """The snap tolerance in radians, or None for no snapping (``snap_pi``/``tol``: the old keywords)."""
+    if snap_pi is not None:
+        snap = (SNAP_TOL if tol is None else tol) if snap_pi else False
+    elif tol is not None and snap is not False:
+        snap = tol
+    if snap is True:
+        return SNAP_TOL
+    if snap is False or snap is None:
+        return None
+    if isinstance(snap, (int, float)) and not isinstance(snap, bool):
+        if snap == 0:
+            return None
+        if math.isfinite(snap) and 0 < snap < math.pi / 8:
+            return float(snap)
+    raise RobotFileError(f"snap must be True, False or a tolerance in radians between 0 and pi/8, not {snap!r}")
+
+
+def _trig_constant(e):
+    if not (e.is_number and e.has(sp.sin, sp.cos)):
+        return e
+    v = float(e)
+    for exact in (0, 1, -1):
+        if abs(v - exact) < ROUND_TO_EXACT:
+            return sp.Integer(exact)
+    return sp.Float(v, 17)
+
+
+# ---------------------------------------------------------------------------
+# The tree of links and joints
+# ---------------------------------------------------------------------------
+
+def _names(elems, what):
+    out = {}
+    for i, e in enumerate(elems, start=1):
+        name = e.get("name")
+        if name is None or not name.strip():
+            raise RobotFileError(f"<{what}> number {i} has no name")
+        if name in out:
+            raise RobotFileError(f"two <{what}> elements are named {_show(name)}")
+        out[name] = e
+    return out
+
+
+def _end(j, jn, which, links):
+    found = j.findall(which)
+    if len(found) != 1:
+        raise RobotFileError(f"joint {_show(jn)} needs exactly one <{which} link=...>, has {len(found)}")
+    name = found[0].get("link")
+    if name is None or not name.strip():
+        raise RobotFileError(f"joint {_show(jn)}: <{which}> has no link name")
+    if name not in links:
+        raise RobotFileError(f"joint {_show(jn)} refers to link {_show(name)}, which is not defined")
+    return name
+
+
+def _tree(root):
+    """``(links, joints, child_of, children, root_link)`` of a checked tree."""
+    xacro = next((e for e in root.iter() if str(e.tag).startswith(_XACRO) or str(e.tag).startswith("xacro:")), None)
+    if xacro is not None:
+        raise RobotFileError(f"URDF holds the xacro element <{str(xacro.tag).replace(_XACRO, 'xacro:')}>: "
+                             "expand the file with xacro first")
+    link_elems, joint_elems = root.findall("link"), root.findall("joint")
+    if len(joint_elems) > MAX_JOINTS:
+        raise RobotFileError(f"URDF has {len(joint_elems)} joints; at most {MAX_JOINTS} are read")
+    if len(link_elems) > MAX_LINKS:
+        raise RobotFileError(f"URDF has {len(link_elems)} links; at most {MAX_LINKS} are read")
+    if not link_elems:
+        raise RobotFileError(f"URDF robot {_show(root.get('name', ''))} has no links: an empty <robot> "
+                             "(a xacro file expanded without its macros or arguments?)")
+    links, joints = _names(link_elems, "link"), _names(joint_elems, "joint")
+    child_of, children = {}, {}
+    for jn, j in joints.items():
+        pl, cl = _end(j, jn, "parent", links), _end(j, jn, "child", links)
+        if pl == cl:
+            raise RobotFileError(f"joint {_show(jn)} joins link {_show(pl)} to itself")
+        if cl in child_of:
+            raise RobotFileError(f"link {_show(cl)} is the child of two joints ({_show(child_of[cl])}, {_show(jn)}): "
+                                 "a closed loop is not a serial chain")
+        child_of[cl] = jn
+        children.setdefault(pl, []).append(jn)
+    roots = [name for name in links if name not in child_of]
+    if not roots:
+        raise RobotFileError(f"URDF has no root link: every link is a child (the joints form a loop, "
+                             f"e.g. joint {_show(next(iter(joints)))})")
+    if len(roots) > 1:
+        shown = ", ".join(_show(r) for r in roots[:4]) + (", ..." if len(roots) > 4 else "")
+        raise RobotFileError(f"URDF has {len(roots)} root links ({shown}): a chain needs one; "
+                             "attach the others with joints or remove them")
+    reached, stack = {roots[0]}, [roots[0]]
+    while stack:
+        for jn in children.get(stack.pop(), ()):
+            c = joints[jn].find("child").get("link")
+            reached.add(c)
+            stack.append(c)
+    lost = next((name for name in links if name not in reached), None)
+    if lost is not None:
+        raise RobotFileError(f"link {_show(lost)} (joint {_show(child_of[lost])}) is not connected to the root "
+                             f"link {_show(roots[0])}: its joints form a loop")
+    return links, joints, child_of, children, roots[0]
+
+
+def _path(joints, child_of, children, root_link, links, tip):
+    """The joints from the root to ``tip`` (or to the only leaf), in order."""
+    child = {jn: j.find("child").get("link") for jn, j in joints.items()}
+    if tip is not None:
+        if not isinstance(tip, str):
+            raise RobotFileError(f"tip must be a link name, not {type(tip).__name__}")
+        if tip not in links:
+            shown = ", ".join(_show(x) for x in list(links)[:8]) + (", ..." if len(links) > 8 else "")
+            raise RobotFileError(f"tip {_show(tip)} is not a link of this URDF (links: {shown})")
+        if tip == root_link:
+            raise RobotFileError(f"tip {_show(tip)} is the root link: the chain would have no joints")
+        order, link = [], tip
+        while link != root_link:
+            order.append(child_of[link])
+            link = joints[child_of[link]].find("parent").get("link")
+        return order[::-1]
+    order, link = [], root_link
+    while children.get(link):
+        kids = children[link]
+        if len(kids) > 1:
+            leaves = [name for name in links if name not in children]
+            shown = ", ".join(_show(x) for x in leaves[:6]) + (", ..." if len(leaves) > 6 else "")
+            raise RobotFileError(f"link {_show(link)} has {len(kids)} child joints; pass tip= to choose a branch "
+                                 f"(the leaf links are {shown})")
+        order.append(kids[0])
+        link = child[kids[0]]
+    return order
+
+
+# ---------------------------------------------------------------------------
+# Steps of the chain
+# ---------------------------------------------------------------------------
+
+def _kind(j, jn):
+    kind = j.get("type")
+    if kind not in _TYPES:
+        raise RobotFileError(f"joint {_show(jn)} has type {_show(kind)}; supported: {', '.join(_TYPES)}")
+    return kind
+
+
+def _mimic(j, jn, joints, snapper):
+    """``(source joint name, multiplier, offset)`` of a ``<mimic>``, or None."""
+    found = j.findall("mimic")
+    if not found:
+        return None
+    if len(found) > 1:
+        raise RobotFileError(f"joint {_show(jn)} has {len(found)} <mimic> elements")
+    m = found[0]
+    src = m.get("joint")
+    if not src:
+        raise RobotFileError(f"joint {_show(jn)}: <mimic> names no joint")
+    if src == jn:
+        raise RobotFileError(f"joint {_show(jn)} mimics itself")
+    if src not in joints:
+        raise RobotFileError(f"joint {_show(jn)} mimics joint {_show(src)}, which is not defined")
+    if _MOVING.get(_kind(j, jn)) is None:
+        raise RobotFileError(f"joint {_show(jn)} is fixed but has a <mimic>")
+    if _MOVING.get(_kind(joints[src], src)) is None:
+        raise RobotFileError(f"joint {_show(jn)} mimics the fixed joint {_show(src)}")
+    if joints[src].find("mimic") is not None:
+        raise RobotFileError(f"joint {_show(jn)} mimics {_show(src)}, which is itself a mimic joint")
+    where = f"joint {_show(jn)} <mimic>"
+    mult = _number(m.get("multiplier", "1").strip(), where + " multiplier")
+    off_text = m.get("offset", "0").strip()
+    off = _number(off_text, where + " offset")
+    if mult == 0:
+        raise RobotFileError(f"{where}: multiplier 0 leaves the joint fixed; write type=\"fixed\"")
+    snap = snapper.angle if _MOVING[j.get("type")] == "R" else snapper.length
+    return src, mult, snap(off, off_text, jn, "mimic offset")
+
+
+def _placement(j, jn, snapper):
+    o = j.find("origin")
+    xyz = _numbers(o.get("xyz", "0 0 0") if o is not None else "0 0 0", 3, f"joint {_show(jn)} origin xyz")
+    rpy = _numbers(o.get("rpy", "0 0 0") if o is not None else "0 0 0", 3, f"joint {_show(jn)} origin rpy")
+    xyz = snapper.vector(xyz, jn, "xyz", "length")
+    rpy = snapper.vector(rpy, jn, "rpy", "angle")
+    R = rot_z(rpy[2]) * rot_y(rpy[1]) * rot_x(rpy[0])
+    # cos/sin of an angle that is not a known multiple of pi is a float:
+    # cos(15707963/10000000) kept symbolic would swamp every expression
+    return transform(R.applyfunc(_trig_constant), xyz)
+
+
+def _coordinate(kind, idx):
+    return Coordinate(f"{'theta' if kind == 'R' else 'd'}_{idx}")
+
+
+def _steps(order, joints, snapper):
+    kinds = {jn: _kind(joints[jn], jn) for jn in order}
+    mimics = {jn: _mimic(joints[jn], jn, joints, snapper) for jn in order}
+    coords = {jn: _coordinate(_MOVING[kinds[jn]], idx) for idx, jn in enumerate(order, start=1)
+              if kinds[jn] in _MOVING and mimics[jn] is None}
+    steps = []
+    for idx, jn in enumerate(order, start=1):
+        j = joints[jn]
+        pre = _placement(j, jn, snapper)
+        a = j.find("axis")
+        axis = _numbers(a.get("xyz") if a is not None else "1 0 0", 3, f"joint {_show(jn)} axis")
+        axis = snapper.vector(axis, jn, "axis", "length") if kinds[jn] in _MOVING else [x for x, _ in axis]
+        kind = _MOVING.get(kinds[jn])
+        try:
+            if kind is None:
+                joint = Fixed()
+            elif mimics[jn] is None:
+                joint = (Revolute if kind == "R" else Prismatic)(coords[jn], axis)
+            else:
+                src, mult, off = mimics[jn]
+                own = src not in coords
+                if own:   # the mimicked joint is off this branch: this step carries its coordinate
+                    coords[src] = _coordinate(_MOVING[_kind(joints[src], src)], idx)
+                driven = (Revolute if kind == "R" else Prismatic)(mult * coords[src] + off, axis)
+                joint = driven if own else Mimic(driven)
+        except DHError as exc:
+            raise RobotFileError(f"joint {_show(jn)}: {exc}") from None
+        name = j.find("child").get("link")
+        steps.append(Link(joint, pre, sp.ImmutableMatrix.eye(4), name if name.isalnum() else None))
+    return steps
+
+
+def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None = None,
+              tol: float | None = None) -> URDFChain:
+    """Read a serial chain from URDF (text, bytes or a path).
+
+    Revolute, continuous and prismatic joints become
+    :class:`~symkin.chain.Revolute` / :class:`~symkin.chain.Prismatic` steps
+    about their ``axis``, placed by ``origin xyz/rpy``
+    (``R = Rz(yaw) Ry(pitch) Rx(roll)``); fixed joints become fixed frames;
+    a ``<mimic>`` joint becomes a :class:`~symkin.model.joints.Mimic` step moved
+    by ``multiplier · q + offset`` of the joint it mimics (when that joint
+    is off the chosen branch, the mimic step carries its coordinate).
+    Numbers are exact rationals of their decimal text, except that by
+    default an angle within :data:`SNAP_TOL` of a multiple of π/4 is that
+    multiple (``1.5708`` → π/2) and an offset below :data:`TINY` is 0 (see
+    *Decimal angles and offsets* in the module docstring); the result's
+    ``snapped`` lists each such value. Joint variables are ``theta_i`` (R)
+    and ``d_i`` (P), numbered along the chain.
+
+    Parameters
+    ----------
+    source : str, os.PathLike or bytes
+        The URDF text, or a path to it.
+    snap : bool or float
+        ``True`` (default): snap within :data:`SNAP_TOL` = 1e-4 rad;
+        ``False``: read every number exactly as written; a float: the
+        tolerance in radians (``0 < snap < π/8``; 0 is ``False``).
+    tip : str, optional
+        The last link of the chain; needed where the tree branches, and
+        allowed anywhere (the chain then ends at that link).
+    snap_pi, tol : optional
+        The former keywords, still accepted: ``snap_pi=False`` is
+        ``snap=False``; ``snap_pi=True, tol=x`` (or ``tol=x`` alone) is
+        ``snap=x``.
+
+    Returns
+    -------
+    URDFChain
+        A :class:`~symkin.chain.SerialChain` whose ``snapped`` is a tuple
+        of :class:`Snap` ``(joint, field, given, exact)``, one per number
+        read as other than its decimal.
+
+    Raises
+    ------
+    RobotFileError
+        For a DTD or entity declaration, a file over the size, depth, joint
+        or link limits (module docstring), malformed XML, an empty
+        ``<robot>`` or unexpanded xacro, a nameless or duplicate link or
+        joint, a joint whose link is missing, a loop, two root links, a
+        branch without ``tip`` or a ``tip`` that is not a link below the
+        root, a number that is not finite or out of range, an unknown joint
+        type, a bad ``<mimic>``, a zero axis, a ``snap`` that is not a bool
+        or a tolerance in (0, π/8).
+
+    Examples
+    --------
+    >>> from symkin.io.urdf import from_urdf
+    >>> from_urdf('<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="prismatic">'
+    ...           '<parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>').coordinates
+    (d_1,)
+    >>> from_urdf('<robot name="r"><link name="a"/></robot>', tip="nowhere")
+    Traceback (most recent call last):
+    ...
+    symkin.RobotFileError: tip 'nowhere' is not a link of this URDF (links: 'a')
+    """
+    snapper = _Snapper(_snap_tolerance(snap, snap_pi, tol))
+    root = _parse_xml(read_text(source))
+    if root.tag != "robot":
+        raise RobotFileError(f"URDF root element must be <robot>, not <{str(root.tag)[:40]}>")
+    links, joints, child_of, children, root_link = _tree(root)
+    order = _path(joints, child_of, children, root_link, links, tip)
+    if not order:
+        raise RobotFileError("URDF has no joints")
+    steps = tuple(_steps(order, joints, snapper))
+    place = {jn: i for i, jn in enumerate(order)}
+    rank = {"xyz": 0, "rpy": 1, "axis": 2, "mimic offset": 3}
+    snapped = sorted(snapper.changes, key=lambda c: (place[c.joint], rank[c.field.split("[")[0]], c.field))
+    return URDFChain(steps, root.get("name", "urdf-robot"), snapped=tuple(snapped))

@@ -1,0 +1,27 @@
+"""Free functions of the chain model: the outward and inward recursions, velocities, accelerations,
+task rows, Jacobians, analytical Jacobians, J-dot and Hessians, inverse velocity, statics, the
+singular families of redundant arms, and the program builders (lecture eqs. 13-18).
+"""
+
+from ..lazy import attach
+
+__getattr__, __dir__, __all__ = attach(__name__, {
+    "FrameVelocity": ".velocities", "FrameSequence": ".velocities", "LinkVelocities": ".velocities",
+    "link_velocities": ".velocities", "FrameAcceleration": ".accelerations",
+    "LinkAccelerations": ".accelerations", "link_accelerations": ".accelerations",
+    "MAX_OPS": ".accelerations", "Jacobian": ".jacobian", "jacobian": ".jacobian",
+    "singularities": ".jacobian", "determinant": ".jacobian", "compact_jacobian": ".jacobian",
+    "point_velocity": ".jacobian", "ROW_NAMES": ".jacobian", "TASKS": ".jacobian", "task_rows": ".jacobian",
+    "default_task": ".jacobian", "task_determinant": ".jacobian", "AnalyticalJacobian": ".analytical",
+    "analytical_jacobian": ".analytical", "POSE_ROWS": ".analytical", "JacobianDot": ".jacobian_derivatives",
+    "JacobianDotRates": ".jacobian_derivatives", "Hessian": ".jacobian_derivatives",
+    "hessian": ".jacobian_derivatives", "jacobian_dot": ".jacobian_derivatives",
+    "jacobian_dot_rates": ".jacobian_derivatives", "SingularConfigurationError": ".inverse",
+    "InverseJacobian": ".inverse", "JointRates": ".inverse", "InverseVelocity": ".inverse",
+    "inverse_jacobian": ".inverse", "joint_rates": ".inverse", "MAX_INVERSE_OPS": ".inverse",
+    "DAMPING": ".inverse", "JointForces": ".statics", "joint_forces": ".statics",
+    "manipulability": ".statics", "manipulability_gradient": ".statics", "condition_number": ".statics",
+    "velocity_ellipsoid": ".statics", "force_ellipsoid": ".statics", "null_wrench": ".statics",
+    "redundant_families": ".redundant_families", "jacobian_dot_program": ".derivative_programs",
+    "jacobian_dot_rates_program": ".derivative_programs", "hessian_program": ".derivative_programs",
+})

@@ -1,0 +1,857 @@
+r"""Manipulator Jacobians: geometric (any frame, any point), task rows, singular sets.
+
+The geometric Jacobian maps joint rates to the twist ``[V; ω]`` of a point
+fixed in a link (linear rows first, as in the lecture). Its columns are read
+off the outward propagation (eqs. 13–16): ``{}^NV_N`` and ``{}^Nω_N`` are
+linear in the rates, and column k holds the coefficients of ``q̇_k``, so
+``[V; ω] = J q̇`` holds by construction. Described in frame {j},
+``{}^jJ = diag({}^j_NR, {}^j_NR) {}^NJ``; a point ``{}^Np`` fixed in {N}
+moves with ``V_p = V_N + ω_N × p``.
+
+**Task rows.** A Jacobian's rows are named ``v_x v_y v_z omega_x omega_y
+omega_z``. Determinants and singular sets are of a *task*: a preset
+(``"full"``, ``"position"``, ``"orientation"``, ``"planar"`` = v_x, v_y,
+ω_z) or explicit row names. The default (:func:`default_task`) gives the
+textbook answer: the non-zero rows when there are no more of them than
+joints (planar 3R → planar rows, 6-axis arms → all rows, 7-axis arms → all
+rows by maximal minors); otherwise the position rows when there are as many
+as joints (planar 2R → v_x, v_y; RRP, RRR elbow, SCARA without roll →
+v_x, v_y, v_z); otherwise the orientation rows when there are as many
+(a spherical wrist → ω_x, ω_y, ω_z); for a planar arm described in a frame
+tilted against its plane (DH ``α₀ ≠ 0``, a URDF base ``rpy``, joint axes
+not along a frame axis), the rows the same rule takes in the plane's own
+frame; otherwise the Gram determinant ``det(JᵀJ)`` of the non-zero rows.
+Every candidate must have full generic rank, so the default task's
+determinant is never identically zero. Every determinant and singular set
+says which rows it used, and in which frame when that matters (``rows v_x,
+v_y in frame 2``: rows of a frame whose rotation from {0} mixes the task's
+axes with others). Rows that are dependent everywhere (an explicit
+``task=``) have no singular set: :func:`singularities` raises
+:class:`symkin.errors.DependentRowsError` naming a task that works.
+
+``det`` of square task rows does not depend on the frame of description
+nor on the reference point (both change J by a factor of determinant one;
+likewise every maximal minor), so :func:`singularities` computes it where J
+is most compact.
+
+References
+----------
+Ghosal, lecture 19, eqs. 13–18; the lecture's outline (manipulator
+Jacobians, singularities in the velocity domain).
+
+Examples
+--------
+>>> from symkin import robots
+>>> J = robots.planar_3r().jacobian()
+>>> J.shape, J.task
+((6, 3), ('v_x', 'v_y', 'omega_z'))
+>>> [str(s) for s in J.singularities()]
+['sin(theta_2) = 0  (theta_2 = 0, pi)']
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+from functools import partial
+
+import numpy as np
+import sympy as sp
+
+from ..errors import DependentRowsError, InputError, InputTypeError, ShapeError
+from ..core.results import FrameVector, MatrixResult
+from ..spatial.rotations import as_vector3
+from ..core.simplification import CHAIN, matmul, simplify_with
+from ..core.determinants import RANK_TOL, block_det, factor_pieces, generic_rank, maximal_minors, numeric_samples
+from ..core.singular_sets import SingularSet, factors_of, split_factors
+
+__all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity",
+           "ROW_NAMES", "TASKS", "task_rows", "default_task", "task_determinant"]
+
+#: Names of the six rows of a twist ``[V; ω]``, in order.
+ROW_NAMES = ("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z")
+
+#: Named tasks (row presets).
+TASKS = {
+    "full": ROW_NAMES,
+    "position": ROW_NAMES[:3],
+    "orientation": ROW_NAMES[3:],
+    "planar": ("v_x", "v_y", "omega_z"),
+}
+
+
+def task_rows(task, row_names=ROW_NAMES) -> tuple:
+    """Resolve a task (preset name or row names) against the rows a matrix has.
+
+    Parameters
+    ----------
+    task : str or sequence of str
+        ``"full"``, ``"position"``, ``"orientation"``, ``"planar"``, or row
+        names such as ``("v_x", "v_y")``.
+    row_names : sequence of str
+        The rows available (in order).
+
+    Returns
+    -------
+    tuple of str
+        The task's rows, in the matrix's row order.
+
+    Raises
+    ------
+    ValueError
+        Unknown preset, unknown or repeated row name, or a row the matrix
+        does not have.
+
+    Examples
+    --------
+    >>> from symkin.kinematics.jacobian import task_rows
+    >>> task_rows("planar"), task_rows(("omega_z", "v_x"))
+    (('v_x', 'v_y', 'omega_z'), ('v_x', 'omega_z'))
+    """
+    if isinstance(task, str):
+        if task not in TASKS:
+            raise InputError(f"unknown task {task!r}; use one of {', '.join(TASKS)} or row names "
+                             f"from {', '.join(ROW_NAMES)}")
+        names = TASKS[task]
+    else:
+        names = tuple(task)
+        if not names or not all(isinstance(n, str) for n in names):
+            raise InputError(f"a task is a preset name or a non-empty sequence of row names, not {task!r}")
+        bad = [n for n in names if n not in ROW_NAMES]
+        if bad:
+            raise InputError(f"unknown row name {bad[0]!r}; rows are named {', '.join(ROW_NAMES)}")
+        if len(set(names)) != len(names):
+            raise InputError(f"task {task!r} names a row twice")
+    missing = [n for n in names if n not in row_names]
+    if missing:
+        raise InputError(f"row {missing[0]} is not among this Jacobian's rows ({', '.join(row_names)})")
+    return tuple(n for n in row_names if n in names)
+
+
+def default_task(M, row_names=ROW_NAMES) -> tuple:
+    """``(rows, reason)``: the task rows whose rank is the arm's singular set.
+
+    The textbook choice, in this order, each taken only if its rows have
+    full generic rank (:func:`symkin.core.determinants.generic_rank`: rank
+    ``min(rows, joints)`` at seeded random configurations), so that the
+    task's determinant is never identically zero:
+
+    1. the non-zero rows, when there are no more of them than joints
+       (planar 3R → planar rows, 6-axis arms → all rows, 7-axis arms → all
+       rows by maximal minors);
+    2. the position rows, when as many are non-zero as there are joints
+       (planar 2R → v_x, v_y; RRP, SCARA without roll → v_x, v_y, v_z);
+    3. the orientation rows, likewise (a spherical wrist);
+    4. for a **planar arm** (the angular rows have rank one and a constant
+       direction ``u``, the joint axes' common direction, and ``uᵀ J_v ≡ 0``)
+       described in a frame tilted against its plane, the rows the presets
+       would take in the plane's own frame: with rank three the planar rows
+       (v in the plane, ω about u), with two joints the two velocities in
+       the plane, with one joint ω. The rows are taken greedily -- the
+       position rows most nearly in the plane first (smallest ``|u_i|``),
+       then the angular row most nearly along ``u`` -- each kept if it
+       raises the rank. They are a constant invertible combination of the
+       rows in the plane's own frame, so the determinant (or each minor) is
+       the planar one times a constant and the singular set is the planar
+       arm's (``sin θ₂ = 0`` for a 2R);
+    5. otherwise the Gram determinant ``det(JᵀJ)`` of the non-zero rows when
+       J has full column rank (it is the same in every frame); when it has
+       not (dependent columns), the first rows in row order that reach its
+       rank (a redundant task).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin import robots, SerialChain, coordinates
+    >>> from symkin.kinematics.jacobian import default_task
+    >>> default_task(robots.planar_2r().jacobian().matrix)
+    (('v_x', 'v_y'), 'position rows: more non-zero twist rows than joints')
+
+    A planar 2R whose plane is tilted by α₀ = 0.3 about x₀: its ω rows
+    ``(ω_y, ω_z)`` are two but dependent, so the in-plane rows are taken:
+
+    >>> t1, t2 = coordinates("theta_1 theta_2")
+    >>> arm = SerialChain.from_dh([{"alpha": sp.Rational(3, 10), "theta": t1}, {"a": 1, "theta": t2}, {"a": 1}])
+    >>> default_task(arm.jacobian(form="closed").matrix)[0]
+    ('v_x', 'v_y')
+    """
+    return _default_task(sp.ImmutableMatrix(M), tuple(row_names))
+
+
+@functools.lru_cache(maxsize=256)
+def _default_task(M, row_names):
+    nz_idx = [i for i in range(M.rows) if any(e != 0 for e in M.row(i))]
+    nz = tuple(row_names[i] for i in nz_idx)
+    n = M.cols
+    if not nz:
+        return nz, "non-zero rows"
+    S = _samples(M)
+    if S is None:  # entries without numbers (undefined functions): the presets by their non-zero rows alone
+        pos = tuple(x for x in nz if x in TASKS["position"])
+        ori = tuple(x for x in nz if x in TASKS["orientation"])
+        if len(nz) <= n:
+            return nz, "non-zero rows"
+        if len(pos) == n:
+            return pos, "position rows: more non-zero twist rows than joints"
+        if len(ori) == n:
+            return ori, "orientation rows: more non-zero twist rows than joints (a wrist)"
+        return nz, "non-zero rows (Gram determinant: fewer joints than rows, and not a positioning arm)"
+
+    def full(names):
+        return generic_rank(S, [row_names.index(r) for r in names]) == min(len(names), n)
+
+    r = generic_rank(S, nz_idx)
+    if len(nz) <= n and r == len(nz):
+        return nz, "non-zero rows"
+    pos = tuple(x for x in nz if x in TASKS["position"])
+    if len(pos) == n and full(pos):
+        return pos, "position rows: more non-zero twist rows than joints"
+    ori = tuple(x for x in nz if x in TASKS["orientation"])
+    if len(ori) == n and full(ori):
+        return ori, "orientation rows: more non-zero twist rows than joints (a wrist)"
+    u = _plane_normal(S, row_names)
+    if u is not None:  # a planar arm in a frame tilted against its plane: the presets as in the plane's own frame
+        lin = sorted((x for x in nz if x in TASKS["position"]), key=lambda x: round(abs(u["xyz".index(x[-1])]), 9))
+        ang = sorted((x for x in nz if x in TASKS["orientation"]), key=lambda x: -round(abs(u["xyz".index(x[-1])]), 9))
+        r_v = generic_rank(S, [row_names.index(x) for x in lin])
+        normal = ", ".join(f"{c:.3g}" for c in u)
+        why = f"planar rows: the joint axes are all along ({normal}) in this frame, the motion in the plane normal to it"
+        if r == 3:                                # v in the plane and ω about u (the planar rows); redundant past 3
+            return _greedy_rows(S, row_names, lin + ang, 3), why
+        if n == 2 and r_v == 2:                   # the two velocities in the plane (a planar 2R)
+            return _greedy_rows(S, row_names, lin, 2), why
+        if n == 1 and ang:                        # ω about u
+            return _greedy_rows(S, row_names, ang, 1), why
+    if r == n:
+        return nz, "non-zero rows (Gram determinant: fewer joints than rows, and not a positioning arm)"
+    rows = _greedy_rows(S, row_names, nz, r)
+    return rows, f"rows of full rank: J has rank {r} < {n} joints everywhere (dependent columns)"
+
+
+def _samples(M):
+    """:func:`symkin.core.determinants.numeric_samples` of ``M``, or None where it has no numbers."""
+    try:
+        return numeric_samples(M)
+    except (TypeError, ValueError, ArithmeticError):
+        return None
+
+
+def _greedy_rows(S, row_names, order, k):
+    """The first ``k`` rows of ``order`` that each raise the generic rank, in the matrix's row order."""
+    chosen = []
+    for x in order:
+        if len(chosen) == k:
+            break
+        if generic_rank(S, [row_names.index(y) for y in chosen + [x]]) == len(chosen) + 1:
+            chosen.append(x)
+    return tuple(x for x in row_names if x in chosen)
+
+
+def _plane_normal(S, row_names):
+    """The joint axes' common direction ``u`` of a planar arm (numbers), or None.
+
+    Planar: at every sample the angular rows have rank one with the same
+    direction (up to sign), and the linear rows have no component along it.
+    Needs all six twist rows.
+    """
+    if tuple(row_names) != ROW_NAMES:
+        return None
+    u0 = None
+    for M in S:
+        Jv, Jw = M[:3], M[3:]
+        if generic_rank(Jw[None]) != 1:
+            return None
+        U, _, _ = np.linalg.svd(Jw)
+        u = U[:, 0].real
+        if not np.allclose(U[:, 0].imag, 0, atol=RANK_TOL):
+            return None
+        if u0 is not None and abs(abs(u @ u0) - 1) > RANK_TOL ** 0.5:
+            return None
+        scale = max(np.linalg.norm(Jv), np.linalg.norm(Jw))
+        if np.linalg.norm(u @ Jv) > RANK_TOL ** 0.5 * scale:
+            return None
+        u0 = u
+    k = int(np.argmax(np.abs(u0)))
+    return u0 * np.sign(u0[k])
+
+
+def _describe_rows(rows) -> str:
+    for name, preset in TASKS.items():
+        if tuple(rows) == preset:
+            return f"{name} rows ({', '.join(rows)})"
+    return f"rows {', '.join(rows)}"
+
+
+class Jacobian(MatrixResult):
+    r"""A geometric Jacobian: a SymPy matrix with what it refers to.
+
+    It is an ``ImmutableMatrix`` (see :mod:`symkin.core.results`): everything a
+    SymPy Matrix does works and gives the plain matrix's answer, except the
+    two methods redefined on purpose: ``det`` (of the task rows, for any
+    shape) and ``lambdify``.
+
+    Attributes
+    ----------
+    matrix : ImmutableMatrix
+        The entries, rows ``row_names`` (``[V; ω]`` for a full Jacobian).
+    coordinates : tuple
+        The joint variables, one per column.
+    frame : int
+        The frame whose axes the rows are described in.
+    link : int
+        The frame (link) the point is fixed in.
+    point : ImmutableMatrix
+        The point, in the coordinates of ``link``.
+    chain : SerialChain or None
+    row_names : tuple of str
+        The name of each row (``v_x`` … ``omega_z``).
+    task : tuple of str
+        The rows :meth:`det` and :meth:`singularities` use by default
+        (see :func:`default_task`).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin import robots
+    >>> J = robots.planar_2r().jacobian()
+    >>> J.det(), J.task
+    (l_1*l_2*sin(theta_2), ('v_x', 'v_y'))
+    >>> (J @ sp.Matrix(J.rates()))[0]
+    -l_2*sin(theta_1 + theta_2)*theta_2_dot + (-l_1*sin(theta_1) - l_2*sin(theta_1 + theta_2))*theta_1_dot
+    """
+
+    _meta = ("coordinates", "frame", "link", "point", "chain", "row_names", "task")
+
+    @property
+    def linear(self) -> sp.ImmutableMatrix:
+        """The rows of ``V`` (those of ``v_x, v_y, v_z`` present)."""
+        return self._named(("v_x", "v_y", "v_z"))
+
+    @property
+    def angular(self) -> sp.ImmutableMatrix:
+        """The rows of ``ω`` (those of ``omega_x, omega_y, omega_z`` present)."""
+        return self._named(("omega_x", "omega_y", "omega_z"))
+
+    def _named(self, names):
+        idx = [i for i, r in enumerate(self.row_names) if r in names]
+        return self.matrix.extract(idx, list(range(self.cols)))
+
+    def rates(self):
+        """The joint rates, one per column."""
+        return tuple(q.rate for q in self.coordinates)
+
+    def rows_of(self, task) -> sp.ImmutableMatrix:
+        """The matrix of a task's rows (preset or names).
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> robots.planar_2r().jacobian().rows_of("position").shape
+        (3, 2)
+        """
+        return self._named(task_rows(task, self.row_names))
+
+    def _task_matrix(self, task=None, rows=None):
+        if rows is not None and task is not None:
+            raise InputError("give task= or rows=, not both")
+        if rows is not None:
+            idx = _row_indices(rows, self.rows)
+            names = tuple(self.row_names[i] for i in idx)
+            return self.matrix.extract(idx, list(range(self.cols))), names
+        names = self.task if task is None else task_rows(task, self.row_names)
+        return self._named(names), names
+
+    def determinant(self, task=None, rows=None, gram: bool = False):
+        """``(det, description)`` of the task rows; see :func:`determinant`."""
+        A, names = self._task_matrix(task, rows)
+        return self._cached_determinant(A, names, gram)
+
+    def _cached_determinant(self, A, names, gram):
+        """Determinant (or minors) of ``A``, cached on this result.
+
+        For all six rows of the last frame's Jacobian, the determinant and
+        every maximal minor are the same in every frame and at every point
+        of that frame (both change J by a factor of determinant one), so
+        they are computed on the chain's most compact Jacobian. Rows that
+        are dependent everywhere (:meth:`_generic_rank`) give zero at once,
+        and the description says so.
+        """
+        cache = self.__dict__.setdefault("_determinants", {})
+        key = (names, bool(gram))
+        if key not in cache:
+            rows = self._rows_text(names)
+            if gram and A.rows < A.cols:  # Σ minors², from the cached minors
+                minors, how = self._cached_determinant(A, names, False)
+                cache[key] = (_gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {rows} (redundant)"
+                              + _dependent_note(self, A, names))
+                return cache[key]
+            ch = self.chain
+            if names == ROW_NAMES and ch is not None and self.link == ch.n_frames and A.shape == self.shape:
+                C = compact_jacobian(ch)
+                if C is not self:  # the chain caches C, so its determinants are shared
+                    cache[key] = C._cached_determinant(C.matrix, names, gram)
+                    return cache[key]
+            if self._generic_rank(A, names) < min(A.shape) and (A.rows >= A.cols
+                                                                 or math.comb(A.cols, A.rows) <= MAX_MINORS):
+                d = sp.S.Zero if A.rows >= A.cols else (sp.S.Zero,) * math.comb(A.cols, A.rows)
+                cache[key] = (d, _describe_determinant(A, rows) + _dependent_note(self, A, names))
+            else:
+                cache[key] = task_determinant(A, names, gram, rows=rows)
+        return cache[key]
+
+    def _generic_rank(self, A, names) -> int:
+        """The rank of the task rows ``A`` almost everywhere (seeded random configurations), cached."""
+        cache = self.__dict__.setdefault("_ranks", {})
+        if names not in cache:
+            S = _samples(A)
+            cache[names] = min(A.shape) if S is None else generic_rank(S)  # no numbers: taken as independent
+        return cache[names]
+
+    def _rows_text(self, names) -> str:
+        """The rows in words, with the frame they are described in unless their determinant is that of ⁰J's rows.
+
+        The rows of ``{}^jJ`` are ``diag({}^j_0R, {}^j_0R)`` times those of
+        ``{}^0J``; when ``{}^j_0R`` maps the task's axes among themselves
+        (all six rows; the planar rows of frames whose z axes are parallel),
+        the task's determinant is the same in both frames up to sign and
+        the frame is not named. Otherwise the text says ``in frame j``.
+        """
+        text = _describe_rows(names)
+        j = self.frame
+        if j is None or j == 0 or self.chain is None or tuple(names) == ROW_NAMES or not set(names) <= set(ROW_NAMES):
+            return text
+        R = self.chain.rotation(j, 0).T  # ^j_0R
+        for axes in ([r for r in ("v_x", "v_y", "v_z") if r in names],
+                     [r for r in ("omega_x", "omega_y", "omega_z") if r in names]):
+            keep = ["xyz".index(r[-1]) for r in axes]
+            if any(R[a, b] != 0 for a in keep for b in range(3) if b not in keep):
+                return f"{text} in frame {j}"
+        return text
+
+    def _working_task(self):
+        """``(rows, of_full)``: a task with independent rows, to name when the asked rows are dependent.
+
+        This Jacobian's default task; for a Jacobian of a few rows only
+        (``jacobian(task=...)``), the default task of all six rows in the
+        same frame when that is not within these rows.
+        """
+        ch = self.chain
+        if ch is not None and self.row_names != ROW_NAMES and self.frame is not None and self.link is not None:
+            try:
+                full = ch.jacobian(frame=self.frame, point=None if self.point.is_zero_matrix else self.point,
+                                   link=self.link, form="closed")
+            except (TypeError, ValueError):
+                return self.task, False
+            if not set(full.task) <= set(self.row_names):
+                return full.task, True
+        return self.task, False
+
+    def det(self, method=None, iszerofunc=None, *, task=None, rows=None):
+        """Factored determinant of the task rows (of any J, square or not).
+
+        With ``method`` (or ``iszerofunc``) given this is SymPy's
+        ``Matrix.det`` of the whole matrix, unchanged. Otherwise the task
+        rule: ``det`` of square task rows; for a deficient task the Gram
+        determinant ``det(AᵀA)``; for a redundant task the Gram determinant
+        ``det(A Aᵀ)`` in Cauchy–Binet form (``Σ minors²``, common factors
+        pulled out). ``rows`` (indices) or ``task`` (preset or names)
+        override :attr:`task`.
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> J = robots.planar_3r().jacobian()
+        >>> J.det(), J.det(task=("v_x", "v_y", "omega_z")), J.det(rows=[0, 1, 5])
+        (l_1*l_2*sin(theta_2), l_1*l_2*sin(theta_2), l_1*l_2*sin(theta_2))
+        """
+        if method is not None or iszerofunc is not None:
+            return self.matrix.det(method=method or "bareiss", iszerofunc=iszerofunc)
+        A, names = self._task_matrix(task, rows)
+        d, _ = self._cached_determinant(A, names, gram=True)
+        return d
+
+    def singularities(self, task=None, rows=None, gram: bool = False) -> SingularSet:
+        """Singular set of the task rows, see :func:`singularities`."""
+        return singularities(self, task=task, rows=rows, gram=gram)
+
+    def _lambdify_args(self):
+        return (self.coordinates,)
+
+    def _default_params(self):
+        return None if self.chain is None else self.chain.parameters
+
+    def _latex_label(self) -> str:
+        return "{}^{%s}[J]" % self.frame
+
+    def describe(self) -> str:
+        """What this Jacobian is, in words.
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> robots.puma560().jacobian(frame=3).describe()
+        'Jacobian 6x6 of the origin of frame 6, described in frame 3; task: full rows (v_x, v_y, v_z, omega_x, omega_y, omega_z)'
+        """
+        p = "the origin" if self.point.is_zero_matrix else f"point {tuple(self.point)}"
+        return (f"Jacobian {self.rows}x{self.cols} of {p} of frame {self.link}, described in frame {self.frame}; "
+                f"task: {_describe_rows(self.task)}")
+
+
+def _row_indices(rows, n):
+    try:
+        idx = [int(r) for r in rows]
+    except (TypeError, ValueError):
+        raise InputError(f"rows= takes row indices, not {rows!r}; use task= for row names") from None
+    bad = [r for r in idx if not 0 <= r < n]
+    if bad:
+        raise ShapeError(f"row index {bad[0]} out of range for a matrix with {n} rows")
+    if len(set(idx)) != len(idx):
+        raise InputError(f"rows {rows!r} repeat a row")
+    return sorted(idx)
+
+
+def _coefficients(vec, rates):
+    """Matrix of the coefficients of each rate in a 3-vector linear in rates.
+
+    Own-frame velocities come grouped by rates, so ``collect`` reads the
+    coefficients without expanding; anything else falls back to expansion.
+    """
+    rates = list(rates)
+    rate_set = set(rates)
+    rows = []
+    for e in vec:
+        d = sp.collect(e, rates, evaluate=False) if e != 0 else {}
+        if any(k not in rate_set and k != 1 for k in d) or sp.sympify(d.get(sp.S.One, 0)).has(*rates) \
+                or any(c.has(*rates) for c in d.values()):
+            ex = sp.expand(e)
+            rows.append([ex.coeff(r) for r in rates])
+            if sp.expand(ex - sum(ex.coeff(r) * r for r in rates)) != 0:
+                raise InputError(f"velocity component is not linear in the joint rates: {e}")
+            continue
+        if d.get(sp.S.One, 0) != 0:
+            raise InputError(f"velocity component has a part without joint rates: {d[sp.S.One]}")
+        rows.append([d.get(r, sp.S.Zero) for r in rates])
+    return sp.Matrix(rows)
+
+
+def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplify=CHAIN,
+             task=None) -> Jacobian:
+    r"""Geometric Jacobian ``[V; ω] = J q̇`` of a point fixed in a link.
+
+    Parameters
+    ----------
+    chain : SerialChain
+    frame : int
+        Frame {j} in which V and ω are described (0, an intermediate frame
+        such as the PUMA's frame 3, the tool frame).
+    point : 3-vector, optional
+        A point fixed in ``link``, in that link's coordinates (default: its
+        origin).
+    link : int, optional
+        The link (frame) whose point is followed; default the last frame.
+        Columns of joints beyond ``link`` are zero.
+    simplify : callable or None
+        Applied to each entry (symkin's fast simplifier by default).
+    task : str or sequence of str, optional
+        Keep only these rows (a preset such as ``"position"`` or row names);
+        default all six. The result's :attr:`Jacobian.task` is the default
+        task of the rows kept (:func:`default_task`).
+
+    Returns
+    -------
+    Jacobian
+        6 × n (or the task's rows × n), rows ``[V; ω]``, one column per
+        joint variable.
+
+    Raises
+    ------
+    FrameIndexError, ShapeError, ValueError
+
+    References
+    ----------
+    Ghosal, lecture 19, eqs. 13–16 (the columns are the coefficients of
+    the joint rates in the propagated velocities).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> J = robots.planar_2r().jacobian()
+    >>> J.linear[:2, :]
+    Matrix([
+    [-l_1*sin(theta_1) - l_2*sin(theta_1 + theta_2), -l_2*sin(theta_1 + theta_2)],
+    [ l_1*cos(theta_1) + l_2*cos(theta_1 + theta_2),  l_2*cos(theta_1 + theta_2)]])
+    >>> robots.planar_2r().jacobian(task="position").shape
+    (3, 2)
+    """
+    N = chain.n_frames if link is None else chain.check_index(link, "link")
+    j = chain.check_index(frame)
+    p = sp.ImmutableMatrix.zeros(3, 1) if point is None else as_vector3(point, "point")
+    names = ROW_NAMES if task is None else task_rows(task)
+    vel = chain.link_velocities()[N]
+    rates = chain.rates
+    simp = partial(simplify_with, chain.simplifier if simplify == CHAIN else simplify)
+    v = vel.v + vel.omega.cross(p) if point is not None else vel.v
+    Jv = _coefficients(v, rates)
+    Jw = _coefficients(vel.omega, rates)
+    if j != N:
+        R = chain.rotation(N, j)
+        Jv, Jw = matmul(R, Jv), matmul(R, Jw)
+    M = sp.Matrix.vstack(Jv, Jw)
+    if task is not None:
+        M = M.extract([ROW_NAMES.index(r) for r in names], list(range(M.cols)))
+    M = sp.ImmutableMatrix(simp(sp.ImmutableMatrix(M)))
+    default, _ = default_task(M, names)
+    return Jacobian._result(M, coordinates=chain.coordinates, frame=j, link=N, point=p, chain=chain,
+                            row_names=names, task=default)
+
+
+def _gram_redundant(minors):
+    """``det(A Aᵀ) = Σ m_k²`` (Cauchy–Binet), with the factors common to all minors pulled out.
+
+    The minors are products of irreducible factors (:func:`symkin.core.determinants.factor_pieces`),
+    so the common part is read off their factor lists without factoring again.
+    """
+    def key(f):
+        return -f if f.could_extract_minus_sign() else f
+
+    lists = []
+    for m in minors:
+        if m == 0:
+            continue
+        coeff = sp.Mul(*[f for f in sp.Mul.make_args(m) if not f.free_symbols])
+        fs = {}
+        for f, k in factors_of(m):  # signs do not matter: every term is squared
+            fs[key(f)] = fs.get(key(f), 0) + k
+        lists.append((coeff, fs))
+    if not lists:
+        return sp.S.Zero
+    common = {f: min(fs.get(f, 0) for _, fs in lists) for f in lists[0][1]}
+    common = {f: k for f, k in common.items() if k > 0}
+    g = sp.Mul(*[f ** k for f, k in common.items()])
+    rest = sp.Add(*[(c * sp.Mul(*[f ** (k - common.get(f, 0)) for f, k in fs.items()])) ** 2 for c, fs in lists])
+    return g ** 2 * rest
+
+
+#: The most maximal minors a redundant task's singular set is derived from (C(joints, rows) of them).
+MAX_MINORS = 120
+
+
+def task_determinant(A, names, gram=False, rows=None):
+    """``(det, description)`` of a task matrix ``A`` with rows ``names`` (uncached; see :meth:`Jacobian.determinant`).
+
+    Square: det. Deficient (fewer columns): Gram ``det(AᵀA)``. Redundant:
+    the tuple of factored maximal minors, or with ``gram`` the Gram
+    determinant ``det(A Aᵀ) = Σ minors²``. ``rows`` is the rows' text in
+    the description (default :func:`_describe_rows` of ``names``).
+    """
+    A = sp.Matrix(A)
+    how = rows if rows is not None else _describe_rows(names) if names else "no rows"
+    if A.rows == A.cols:
+        return factor_pieces(block_det(A)), _describe_determinant(A, how)
+    if A.rows > A.cols:
+        return factor_pieces(block_det(A.T * A)), _describe_determinant(A, how)
+    count = math.comb(A.cols, A.rows)
+    if count > MAX_MINORS:
+        raise InputError(f"the singular set of the {how} with {A.cols} joints needs all {count} maximal "
+                         f"{A.rows}x{A.rows} minors (more than MAX_MINORS={MAX_MINORS}); choose fewer rows "
+                         "(task=...) or check configurations numerically (the rank of J.lambdify()(q))")
+    minors = tuple(factor_pieces(m) for m in maximal_minors(A))
+    if gram:
+        return _gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {how} (redundant)"
+    return minors, _describe_determinant(A, how)
+
+
+def _describe_determinant(A, how) -> str:
+    """What :func:`task_determinant` takes of ``A`` (whose rows are ``how``), in words."""
+    if A.rows == A.cols:
+        return f"det J of the {how}"
+    if A.rows > A.cols:
+        return f"Gram det(JᵀJ) of the {how} (fewer joints than rows)"
+    return (f"the {math.comb(A.cols, A.rows)} maximal {A.rows}x{A.rows} minors of the {how} "
+            "(redundant: rank is lost where all vanish together)")
+
+
+def _dependent_note(J, A, names) -> str:
+    """``": identically zero: ..."`` when the rows ``A`` of ``J`` are dependent everywhere, else ``""``."""
+    if J._generic_rank(A, names) >= min(A.shape):
+        return ""
+    return ": identically zero, " + _dependent_advice(J)
+
+
+def _dependent_advice(J) -> str:
+    rows, of_full = J._working_task()
+    if not rows:
+        return "the rows are dependent everywhere (J is zero): no task has a singular set"
+    where = " of all six rows" if of_full else ""
+    return f"these rows are dependent everywhere; choose task={rows!r}{where}, whose rows are independent"
+
+
+def determinant(J, task=None, rows=None, gram: bool = False):
+    """``(det, description)``: the factored determinant of the task rows and what was taken.
+
+    For a redundant task without ``gram``, ``det`` is the tuple of factored
+    maximal minors.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.kinematics.jacobian import determinant
+    >>> determinant(robots.planar_3r().jacobian())
+    (l_1*l_2*sin(theta_2), 'det J of the planar rows (v_x, v_y, omega_z)')
+    """
+    J = _as_jacobian(J)
+    return J.determinant(task=task, rows=rows, gram=gram)
+
+
+def _as_jacobian(J) -> Jacobian:
+    if isinstance(J, Jacobian):
+        return J
+    if hasattr(J, "link_velocities") and hasattr(J, "coordinates"):  # a chain (no import of chain here)
+        return compact_jacobian(J)
+    try:
+        M = sp.ImmutableMatrix(J)
+    except (TypeError, ValueError, sp.SympifyError):
+        raise InputTypeError(f"expected a Jacobian, a chain or a matrix, not {type(J).__name__}") from None
+    names = ROW_NAMES if M.rows == 6 else tuple(f"row_{i}" for i in range(M.rows))
+    coords = tuple(sorted(M.free_symbols, key=sp.default_sort_key))
+    return Jacobian._result(M, coordinates=coords, frame=None, link=None, point=sp.ImmutableMatrix.zeros(3, 1),
+                            chain=None, row_names=names, task=default_task(M, names)[0])
+
+
+def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
+    """Where the task rows of a Jacobian lose rank, as simple conditions.
+
+    Square task rows: ``det`` fully factored, one condition per factor that
+    can vanish. Deficient (fewer joints than rows): the Gram determinant
+    ``det(JᵀJ)``. Redundant (more joints than rows): the maximal minors;
+    a factor common to all of them is a condition, and the families on
+    which they all vanish together are derived in closed form
+    (:func:`symkin.kinematics.redundant_families.redundant_families`); with ``gram=True`` also
+    the Gram determinant ``Σ minors²``. Factors that can never vanish
+    (``1 + l²s²``, positive lengths) are dropped and listed in ``dropped``.
+
+    Parameters
+    ----------
+    J : Jacobian, SerialChain or Matrix
+        A chain is analysed through its most compact Jacobian (frame and
+        point chosen to make J block-triangular where possible).
+    task : str or sequence of str, optional
+        ``"full"``, ``"position"``, ``"orientation"``, ``"planar"`` or row
+        names; default :func:`default_task`.
+    rows : sequence of int, optional
+        Row indices instead of ``task``.
+    gram : bool
+        For a redundant task, also form the Gram determinant.
+
+    Returns
+    -------
+    SingularSet
+        The conditions (and families), with ``task``, ``determinant``,
+        ``dropped`` and ``description``.
+
+    Examples
+    --------
+    >>> from symkin import robots, singularities
+    >>> s = singularities(robots.puma560())
+    >>> s.task
+    ('v_x', 'v_y', 'v_z', 'omega_x', 'omega_y', 'omega_z')
+    >>> [str(c) for c in s]  # doctest: +NORMALIZE_WHITESPACE
+    ['a_3*sin(theta_3) + d_4*cos(theta_3) = 0',
+     'a_2*cos(theta_2) + a_3*cos(theta_2 + theta_3) - d_4*sin(theta_2 + theta_3) = 0',
+     'sin(theta_5) = 0  (theta_5 = 0, pi)']
+    """
+    _refuse_too_many_minors(J, task, rows)
+    J = _as_jacobian(J)
+    A, names = J._task_matrix(task, rows)
+    coords = J.coordinates
+    r = J._generic_rank(A, names)
+    if r < min(A.shape):
+        raise DependentRowsError(f"{_describe_determinant(A, J._rows_text(names))}: {_dependent_advice(J)} "
+                                 f"(rank {r} < {min(A.shape)} in every configuration, so the determinant is "
+                                 "identically zero and names no singular set)")
+    d, how = J._cached_determinant(A, names, False)
+    if not isinstance(d, tuple):
+        conds, dropped = split_factors(d, coords, factored=True)
+        method = "det" if A.rows == A.cols else "gram"
+        return SingularSet(conds, task=names, method=method, determinant=d, dropped=dropped, description=how,
+                           frame=J.frame)
+    from .redundant_families import redundant_families
+
+    # a minor that is identically zero vanishes everywhere: rank is lost where the others vanish together
+    found = [split_factors(m, coords, factored=True) for m in d if m != 0]
+    sets = [{s.factor: s for s in c} for c, _ in found]
+    common = set(sets[0]).intersection(*sets[1:]) if sets else set()
+    conds = tuple(sorted((sets[0][f] for f in common), key=lambda s: sp.default_sort_key(s.factor)))
+    factors = {s.factor for c, _ in found for s in c}
+    kinds = None
+    if J.chain is not None:
+        kinds = {q: ("P" if J.chain.kinds[J.chain.joint_frame(q) - 1] == "P" else "R") for q in coords}
+    params = None if J.chain is None else J.chain.parameters
+    fams = redundant_families(A, coords, params, factors, kinds=kinds)
+    fams = tuple(f for f in fams if not any(c.factor in common for c in f.conditions))
+    det = _gram_redundant(d) if gram else d
+    return SingularSet(conds + fams, task=names, method="minors", determinant=det, exact=False,
+                       description=how, minors=d, frame=J.frame)
+
+
+def _refuse_too_many_minors(chain, task, rows) -> None:
+    """Before any closed form of a long chain: refuse a default task that needs more than MAX_MINORS minors.
+
+    The rows that are not identically zero come from the program form (built in a fraction of a second), so
+    a 20-joint planar snake is refused at once instead of after its closed-form Jacobian.
+    """
+    if not hasattr(chain, "link_velocities") or task is not None or rows is not None or chain.dof <= 6:
+        return
+    P = chain.jacobian(form="program")
+    nonzero = sum(1 for r in range(6) if any(e != 0 for e in P.outputs[r, :]))
+    if nonzero < chain.dof and math.comb(chain.dof, nonzero) > MAX_MINORS:
+        raise InputError(f"{chain.name}: the singular set of {nonzero} task rows of a {chain.dof}-joint chain "
+                         f"needs all {math.comb(chain.dof, nonzero)} maximal {nonzero}x{nonzero} minors (more than "
+                         f"MAX_MINORS={MAX_MINORS}); choose the rows (task=...) or check configurations "
+                         "numerically (the rank of J.lambdify()(q))")
+
+
+def compact_jacobian(chain) -> Jacobian:
+    """The Jacobian in the frame and at the point where it is most compact.
+
+    Tries the frames around the middle of the chain (where the Jacobian is
+    cheapest: half the joints are seen from either side), with the last
+    frame's origin as the point, and returns the one with the fewest
+    operations -- for the PUMA 560 frame 3, where the wrist-centre Jacobian
+    is block-triangular. All frames give the same determinant.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.kinematics.jacobian import compact_jacobian
+    >>> J = compact_jacobian(robots.puma560())
+    >>> J.frame, J.matrix[:3, 3:].is_zero_matrix
+    (3, True)
+    """
+    N = chain.n_frames
+    middle = chain.dof // 2
+    candidates = sorted({min(max(j, 0), N) for j in (middle - 1, middle, middle + 1)})
+    best = None
+    for j in candidates:
+        J = chain.jacobian(frame=j, form="closed")
+        ops = sp.count_ops(J.matrix)
+        if best is None or ops < best[0]:
+            best = (ops, J)
+    return best[1]
+
+
+def point_velocity(chain, link: int, point=None, frame: int = 0) -> FrameVector:
+    """``[V; ω]`` of a point fixed in a link, described in ``frame``.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.kinematics.jacobian import point_velocity
+    >>> point_velocity(robots.planar_2r(), 2, (1, 0, 0), frame=2)[:2, :].T
+    Matrix([[l_1*sin(theta_2)*theta_1_dot, (l_1*cos(theta_2) + 1)*theta_1_dot + theta_2_dot]])
+    """
+    J = jacobian(chain, frame=frame, point=point, link=link)
+    tw = J.matrix * sp.Matrix(chain.rates)
+    return FrameVector._result(simplify_with(chain.simplifier, sp.ImmutableMatrix(tw)), quantity="twist", frame=J.link,
+                               described_in=J.frame, chain=chain, point=J.point)

@@ -1,0 +1,11 @@
+"""The chain model: joint types with their hooks, DH rows, the chain of steps (constants, forward
+kinematics, parameters), the store of derived results, and the one rule that picks a result's form.
+"""
+
+from ..lazy import attach
+
+__getattr__, __dir__, __all__ = attach(__name__, {
+    "Joint": ".joints", "Revolute": ".joints", "Prismatic": ".joints", "Fixed": ".joints", "Mimic": ".joints",
+    "Link": ".joints", "transform": ".joints", "rotation_part": ".joints", "translation_part": ".joints",
+    "DH_KEYS": ".dh", "dh_link": ".dh",
+})

@@ -1,0 +1,510 @@
+"""Building, caching and verifying the C backend's extension modules.
+
+:func:`symkin.lambdify` with ``backend="c"`` prints a small CPython extension
+(:func:`extension_source`) and asks :func:`load_extension` for it. The cache
+directory (``$SYMKIN_CACHE``, else ``$XDG_CACHE_HOME/symkin`` or
+``~/.cache/symkin``; see :func:`cache_dir`) holds, per module,
+
+* ``_symkin_<digest><EXT_SUFFIX>``: the compiled module, named by a hash of
+  its C source, the flags and the Python version; a rebuild after a failed
+  verification gets a new name ``_symkin_<digest>.<random><EXT_SUFFIX>``,
+  so a file some process may have loaded is never written over;
+* ``_symkin_<digest>.sha256``: the record ``<sha256>  <file name>`` (the
+  format of ``sha256sum``), written after the module.
+
+Nothing is imported unless the file's SHA-256 matches its record: a missing
+record, a truncated or empty file or a foreign file under the expected name
+is rebuilt, never loaded. Builds happen in a private temporary directory
+inside the cache directory and reach their final name by ``os.link`` (which
+never replaces a file) or ``os.replace`` to a fresh name, and records by
+``os.replace``, so any number of processes and threads may build the same
+module at once, whatever filesystem the cache is on. The directory is
+created owner-only (``0o700``); one writable by group or others, or owned by
+another user, is refused, since whoever can write there could replace the
+code that runs.
+
+Examples
+--------
+>>> import os, tempfile
+>>> from symkin.numeric.c_build import cache_dir
+>>> d = cache_dir(os.path.join(tempfile.mkdtemp(), "cache"))
+>>> oct(os.stat(d).st_mode & 0o777)
+'0o700'
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.machinery
+import importlib.util
+import os
+import re
+import secrets
+import shutil
+import stat
+import subprocess
+import sys
+import sysconfig
+import tempfile
+import threading
+
+from ..errors import CompileError, SymkinError
+
+__all__ = ["CompileError", "C_FLAGS", "C_BLOCK", "compiler", "cache_dir", "extension_source", "load_extension"]
+
+
+#: Flags for the C backend. -ffast-math lets GCC call glibc's vectorised
+#: sin/cos (libmvec); kernels have no comparisons, so NaN still propagates.
+#: Compilation and linking are separate steps: linking a shared object with
+#: -ffast-math pulls in GCC's crtfastmath.o, which sets flush-to-zero and
+#: denormals-are-zero for the *whole process* when the module is loaded
+#: (``float("5e-324")`` then gives 0.0 in Python and numpy).
+C_COMPILE_FLAGS = ("-O3", "-ffast-math", "-fopenmp", "-fPIC", "-march=native")
+C_LINK_FLAGS = ("-shared", "-fopenmp")
+C_FLAGS = C_COMPILE_FLAGS + C_LINK_FLAGS
+#: Configurations per vectorised block in the C backend.
+C_BLOCK = 16
+
+_EXT = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+_NO_C = "use backend='numpy', or backend='c-or-numpy' to fall back to it"
+
+_EXT_TEMPLATE = r"""
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#define N_IN {n_in}
+#define N_OUT {n_out}
+
+#define BLOCK {block}
+
+static inline void kernel(const double *restrict in, double *restrict out) {{
+{body}
+}}
+
+static void kernel_block(const double *restrict in, double *restrict dst) {{
+    double out[BLOCK * N_OUT];  /* written stridedly in cache, copied out contiguously */
+{block_body}
+    memcpy(dst, out, sizeof out);
+}}
+
+static void run(const double *x, double *y, Py_ssize_t n) {{
+    Py_ssize_t nb = n / BLOCK;
+    #pragma omp parallel for schedule(static) if (n > 8192)
+    for (Py_ssize_t b = 0; b < nb; b++) kernel_block(x + b * BLOCK * N_IN, y + b * BLOCK * N_OUT);
+    for (Py_ssize_t i = nb * BLOCK; i < n; i++) kernel(x + i * N_IN, y + i * N_OUT);
+}}
+
+static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {{
+    if (nargs != 2) {{ PyErr_SetString(PyExc_TypeError, "eval(x, out)"); return NULL; }}
+    Py_buffer bx, by;
+    if (PyObject_GetBuffer(args[0], &bx, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) return NULL;
+    if (PyObject_GetBuffer(args[1], &by, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE | PyBUF_FORMAT) < 0) {{ PyBuffer_Release(&bx); return NULL; }}
+    if (!bx.format || strcmp(bx.format, "d") != 0 || !by.format || strcmp(by.format, "d") != 0) {{
+        PyBuffer_Release(&bx); PyBuffer_Release(&by);
+        PyErr_SetString(PyExc_TypeError, "input and output must be float64 arrays");
+        return NULL;
+    }}
+    Py_ssize_t n = bx.len / (Py_ssize_t)(sizeof(double) * N_IN);
+    if (bx.len != n * (Py_ssize_t)(sizeof(double) * N_IN) || by.len != n * (Py_ssize_t)(sizeof(double) * N_OUT)) {{
+        PyBuffer_Release(&bx); PyBuffer_Release(&by);
+        PyErr_SetString(PyExc_ValueError, "input and output sizes do not match");
+        return NULL;
+    }}
+    const double *x = (const double *)bx.buf;
+    double *y = (double *)by.buf;
+    if (n < BLOCK) {{
+        for (Py_ssize_t i = 0; i < n; i++) kernel(x + i * N_IN, y + i * N_OUT);
+    }} else {{
+        Py_BEGIN_ALLOW_THREADS
+        run(x, y, n);
+        Py_END_ALLOW_THREADS
+    }}
+    PyBuffer_Release(&bx); PyBuffer_Release(&by);
+    Py_RETURN_NONE;
+}}
+
+#ifdef SYMKIN_XLA_FFI
+/* The same kernel as an XLA FFI handler (XLA's C API, version XLA_FFI_API_MAJOR.MINOR), for the JAX
+   backend on CPU: one float64 argument (..., N_IN), one float64 result (..., N_OUT), row-major.
+   The Python side only ever calls it with those (symkin.numeric.array_backends). */
+#include "xla/ffi/api/c_api.h"
+
+static XLA_FFI_Error *xla_error(const XLA_FFI_Api *api, const char *message) {{
+    XLA_FFI_Error_Create_Args e = {{XLA_FFI_Error_Create_Args_STRUCT_SIZE, NULL, message,
+                                   XLA_FFI_Error_Code_INVALID_ARGUMENT}};
+    return api->XLA_FFI_Error_Create(&e);
+}}
+
+static XLA_FFI_Error *xla_handler(XLA_FFI_CallFrame *frame) {{
+    if (frame->struct_size < XLA_FFI_CallFrame_STRUCT_SIZE)
+        return xla_error(frame->api, "symkin kernel: XLA's call frame is older than the headers it was built with");
+    if (frame->extension_start != NULL && frame->extension_start->type == XLA_FFI_Extension_Metadata) {{
+        XLA_FFI_Metadata_Extension *ext = (XLA_FFI_Metadata_Extension *)frame->extension_start;
+        if (ext->extension_base.struct_size < XLA_FFI_Metadata_Extension_STRUCT_SIZE
+                || ext->metadata->struct_size < XLA_FFI_Metadata_STRUCT_SIZE)
+            return xla_error(frame->api, "symkin kernel: XLA's metadata query is older than the headers");
+        XLA_FFI_Metadata *m = ext->metadata;
+        m->api_version.struct_size = XLA_FFI_Api_Version_STRUCT_SIZE;
+        m->api_version.extension_start = NULL;
+        m->api_version.major_version = XLA_FFI_API_MAJOR;
+        m->api_version.minor_version = XLA_FFI_API_MINOR;
+        m->traits = 0;
+        m->state_type_id.type_id = 0;
+        return NULL;
+    }}
+    if (frame->stage != XLA_FFI_ExecutionStage_EXECUTE)
+        return xla_error(frame->api, "symkin kernel: called outside the execute stage");
+    if (frame->args.size != 1 || frame->rets.size != 1 || frame->args.types[0] != XLA_FFI_ArgType_BUFFER
+            || frame->rets.types[0] != XLA_FFI_RetType_BUFFER)
+        return xla_error(frame->api, "symkin kernel: expects one array argument and one array result");
+    const XLA_FFI_Buffer *x = (const XLA_FFI_Buffer *)frame->args.args[0];
+    XLA_FFI_Buffer *y = (XLA_FFI_Buffer *)frame->rets.rets[0];
+    if (x->dtype != XLA_FFI_DataType_F64 || y->dtype != XLA_FFI_DataType_F64)
+        return xla_error(frame->api, "symkin kernel: argument and result must be float64");
+    if (x->rank < 1 || x->dims[x->rank - 1] != N_IN)
+        return xla_error(frame->api, "symkin kernel: the argument's last axis must hold the inputs");
+    Py_ssize_t n = 1, m = 1;
+    for (int64_t i = 0; i + 1 < x->rank; i++) n *= (Py_ssize_t)x->dims[i];
+    for (int64_t i = 0; i < y->rank; i++) m *= (Py_ssize_t)y->dims[i];
+    if (m != n * N_OUT)
+        return xla_error(frame->api, "symkin kernel: the result's size does not match the argument's batch");
+    run((const double *)x->data, (double *)y->data, n);
+    return NULL;
+}}
+
+static PyObject *xla_capsule(PyObject *self, PyObject *unused) {{
+    return PyCapsule_New((void *)xla_handler, NULL, NULL);
+}}
+#endif
+
+static PyMethodDef methods[] = {{
+    {{"eval", (PyCFunction)(void (*)(void))eval, METH_FASTCALL, "eval(x, out): evaluate a batch"}},
+#ifdef SYMKIN_XLA_FFI
+    {{"xla_handler", xla_capsule, METH_NOARGS, "the kernel as an XLA FFI handler (a PyCapsule)"}},
+#endif
+    {{NULL, NULL, 0, NULL}}
+}};
+
+static struct PyModuleDef module = {{PyModuleDef_HEAD_INIT, "{modname}", NULL, -1, methods}};
+
+PyMODINIT_FUNC PyInit_{modname}(void) {{ return PyModule_Create(&module); }}
+"""
+
+
+# ---------------------------------------------------------------------------
+# Compiler and cache directory
+# ---------------------------------------------------------------------------
+
+def compiler() -> str | None:
+    """Path of the C compiler the backend uses: ``$CC``, else ``cc``, ``gcc`` or ``clang``.
+
+    Returns
+    -------
+    str or None
+        The first of them found on ``PATH``, or None.
+
+    Examples
+    --------
+    >>> import os
+    >>> from symkin.numeric.c_build import compiler
+    >>> cc = compiler()
+    >>> cc is None or os.path.isabs(cc)
+    True
+    """
+    for cc in (os.environ.get("CC"), "cc", "gcc", "clang"):
+        if cc and shutil.which(cc):
+            return shutil.which(cc)
+    return None
+
+
+def _default_cache() -> str:
+    return os.environ.get("SYMKIN_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "symkin")
+
+
+def cache_dir(path=None) -> str:
+    """The C backend's cache directory, created owner-only and checked.
+
+    Parameters
+    ----------
+    path : str, optional
+        The directory; by default ``$SYMKIN_CACHE``, else
+        ``$XDG_CACHE_HOME/symkin`` or ``~/.cache/symkin``.
+
+    Returns
+    -------
+    str
+        Its absolute path. A missing directory is created with mode
+        ``0o700``; an existing one is used as it is if it is safe.
+
+    Raises
+    ------
+    CompileError
+        If the directory cannot be created, is not a directory, belongs to
+        another user or is writable by its group or by others (anyone who
+        can write there could replace the compiled code that runs). The
+        message names the directory and the fix.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from symkin.numeric.c_build import cache_dir
+    >>> d = cache_dir(os.path.join(tempfile.mkdtemp(), "cache"))
+    >>> oct(os.stat(d).st_mode & 0o777)
+    '0o700'
+    >>> os.chmod(d, 0o777)
+    >>> cache_dir(d)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    symkin.CompileError: the C cache directory '...cache' is writable by group and others (mode 0o777)...chmod go-w ...
+    """
+    d = os.path.abspath(os.path.expanduser(os.fspath(path if path is not None else _default_cache())))
+    try:
+        os.makedirs(d, mode=0o700, exist_ok=True)
+        st = os.stat(d)
+    except OSError as exc:
+        raise CompileError(f"cannot create the C cache directory {d!r}: {exc.strerror or exc}; "
+                           f"set SYMKIN_CACHE to a directory of your own, or {_NO_C}") from None
+    if not stat.S_ISDIR(st.st_mode):
+        raise CompileError(f"the C cache path {d!r} is not a directory; set SYMKIN_CACHE to a directory")
+    uid = os.geteuid() if hasattr(os, "geteuid") else None
+    if uid is not None and st.st_uid != uid:
+        raise CompileError(f"the C cache directory {d!r} belongs to uid {st.st_uid}, not to you (uid {uid}), "
+                           f"who could replace the code it holds; set SYMKIN_CACHE to a directory of your own")
+    if st.st_mode & 0o022:
+        who = " and ".join(w for w, bit in (("group", 0o020), ("others", 0o002)) if st.st_mode & bit)
+        raise CompileError(f"the C cache directory {d!r} is writable by {who} (mode {oct(st.st_mode & 0o7777)}), "
+                           f"who could replace the code it holds; fix: chmod go-w {d!r}, "
+                           f"or set SYMKIN_CACHE to a private directory")
+    return d
+
+
+# ---------------------------------------------------------------------------
+# Source, verification, build
+# ---------------------------------------------------------------------------
+
+def extension_source(n_in: int, n_out: int, body: str, block_body: str, xla_ffi: str | None = None
+                     ) -> tuple[str, str]:
+    """The module name and C source of an extension with ``eval(x, out)``.
+
+    Parameters
+    ----------
+    n_in, n_out : int
+        Scalars read and written per configuration.
+    body : str
+        C statements computing ``out[k]`` from ``in[i]`` for one
+        configuration (see :func:`symkin.numeric.c_kernel_body`).
+    block_body : str
+        The same for a block of :data:`C_BLOCK` configurations
+        (see :func:`symkin.numeric.c_block_body`).
+    xla_ffi : str, optional
+        Also export the kernel as an XLA FFI handler (``xla_handler()``, a
+        PyCapsule for ``jax.ffi.register_ffi_target``); the string (jaxlib's
+        version) goes into the source, so another jaxlib gets its own
+        module. Compile with ``include_dirs=[jax.ffi.include_dir()]``.
+
+    Returns
+    -------
+    (name, source) : tuple of str
+        ``name`` is ``_symkin_`` and a hash of the source, the flags and the
+        Python version: equal inputs give equal names.
+
+    Examples
+    --------
+    >>> from symkin.numeric.c_build import C_BLOCK, extension_source
+    >>> block = f"    for (int j = 0; j < {C_BLOCK}; j++) out[j] = 2*in[j];"
+    >>> name, src = extension_source(1, 1, "    out[0] = 2*in[0];", block)
+    >>> name.startswith("_symkin_") and f"PyInit_{name}(void)" in src
+    True
+    >>> extension_source(1, 1, "    out[0] = 2*in[0];", block)[0] == name
+    True
+    """
+    template = _EXT_TEMPLATE.format(n_in=n_in, n_out=n_out, body=body, block_body=block_body,
+                                    block=C_BLOCK, modname="@MODNAME@")
+    if xla_ffi is not None:
+        template = f"/* XLA FFI handler for jaxlib {xla_ffi} */\n#define SYMKIN_XLA_FFI 1\n" + template
+    digest = hashlib.sha256((template + " ".join(C_FLAGS) + " two-step" + sys.version).encode()).hexdigest()[:16]
+    modname = f"_symkin_{digest}"
+    return modname, template.replace("@MODNAME@", modname)
+
+
+def _sha256(path) -> str | None:
+    """SHA-256 of a regular file (not followed through a symlink), or None if unreadable."""
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0))
+    except OSError:
+        return None
+    with os.fdopen(fd, "rb") as fh:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            return None
+        h = hashlib.sha256()
+        for chunk in iter(lambda: fh.read(1 << 16), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def _record_path(d, modname):
+    return os.path.join(d, modname + ".sha256")
+
+
+def _verified(d, modname) -> str | None:
+    """The recorded file of ``modname`` if it exists and its hash matches the record."""
+    try:
+        with open(_record_path(d, modname), encoding="ascii") as fh:
+            fields = fh.read(4096).split()
+    except (OSError, ValueError):
+        return None
+    if len(fields) != 2 or not re.fullmatch(r"[0-9a-f]{64}", fields[0]):
+        return None
+    digest, name = fields
+    if not re.fullmatch(re.escape(modname) + r"(\.[0-9a-f]{8,32})?" + re.escape(_EXT), name):
+        return None  # a record may only name a file of this module, in this directory
+    path = os.path.join(d, name)
+    return path if _sha256(path) == digest else None
+
+
+def _write_atomic(d, name, text: str):
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=d)
+    try:
+        with os.fdopen(fd, "w", encoding="ascii") as fh:
+            fh.write(text)
+        os.replace(tmp, os.path.join(d, name))
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def _place(d, modname, built, digest) -> str:
+    """Give the freshly built file a final name without ever replacing an existing file."""
+    primary = os.path.join(d, modname + _EXT)
+    try:
+        os.link(built, primary)  # fails if the name exists: a loaded file is never replaced
+        return primary
+    except FileExistsError:
+        if _sha256(primary) == digest:
+            return primary  # another process placed the very same bytes
+    except OSError:
+        pass  # no hard links here: a fresh random name below
+    while True:  # the primary name holds something else (truncated, foreign): a new name
+        path = os.path.join(d, f"{modname}.{secrets.token_hex(8)}{_EXT}")
+        if not os.path.lexists(path):
+            os.replace(built, path)
+            return path
+
+
+def _compile(d, modname, source, include_dirs=()) -> str:
+    cc = compiler()
+    if cc is None:
+        raise CompileError(f"the C backend needs a C compiler (cc, gcc or clang on PATH, or $CC); {_NO_C}")
+    try:
+        tmp = tempfile.mkdtemp(prefix=".build-", dir=d)
+    except OSError as exc:
+        raise CompileError(f"the C cache directory {d!r} is not writable ({exc.strerror or exc}); "
+                           f"set SYMKIN_CACHE to a writable directory of your own, or {_NO_C}") from None
+    try:
+        src, out = modname + ".c", modname + _EXT
+        with open(os.path.join(tmp, src), "w", encoding="utf-8") as fh:
+            fh.write(source)
+        include = sysconfig.get_paths()["include"]
+        obj = modname + ".o"
+        steps = ([cc, *C_COMPILE_FLAGS, f"-I{include}", *(f"-I{i}" for i in include_dirs), "-c", src, "-o", obj],
+                 [cc, *C_LINK_FLAGS, obj, "-o", out, "-lm"])
+        for cmd in steps:
+            try:  # relative names in the build directory: the same source gives the same bytes
+                p = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp)
+            except OSError as exc:
+                raise CompileError(f"cannot run the C compiler {cc!r}: {exc.strerror or exc}; {_NO_C}") from None
+            if p.returncode != 0:
+                break
+        if p.returncode != 0:
+            hint = (f" (Python headers missing in {include}: install the python3-dev package)"
+                    if "Python.h" in p.stderr else "")
+            raise CompileError(f"C compilation failed{hint} ({cc} {C_FLAGS[0]} ...): {p.stderr.strip()[:2000]}")
+        built = os.path.join(tmp, out)
+        digest = _sha256(built)
+        if digest is None:
+            raise CompileError(f"the C compiler {cc!r} reported success but wrote no module")
+        path = _place(d, modname, built, digest)
+        _write_atomic(d, os.path.basename(_record_path(d, modname)), f"{digest}  {os.path.basename(path)}\n")
+        return path
+    except OSError as exc:
+        raise CompileError(f"cannot write to the C cache directory {d!r}: {exc.strerror or exc}; "
+                           f"set SYMKIN_CACHE to a writable directory of your own, or {_NO_C}") from None
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+_LOADED: dict = {}
+_LOCKS: dict = {}
+_LOCKS_GUARD = threading.Lock()
+
+
+def load_extension(modname: str, source: str, directory=None, include_dirs=()):
+    """Import the compiled extension ``modname``, building and caching it if needed.
+
+    A cached file is imported only if its SHA-256 matches its record;
+    anything else (no record, a truncated, empty or foreign file) is rebuilt
+    under a new name. Safe from several threads and processes at once.
+
+    Parameters
+    ----------
+    modname, source : str
+        As returned by :func:`extension_source`.
+    directory : str, optional
+        The cache directory (default: :func:`cache_dir`).
+    include_dirs : sequence of str, optional
+        Further header directories for the compiler (the XLA FFI headers).
+
+    Returns
+    -------
+    module
+        The extension module (loaded once per process and directory).
+
+    Raises
+    ------
+    CompileError
+        No compiler, a failed compilation, an unsafe or unwritable cache
+        directory, or a module that does not load; one message saying what
+        to do.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from symkin.numeric.c_build import C_BLOCK, compiler, extension_source, load_extension
+    >>> block = f"    for (int j = 0; j < {C_BLOCK}; j++) out[j] = 2*in[j];"
+    >>> name, src = extension_source(1, 1, "    out[0] = 2*in[0];", block)
+    >>> d = os.path.join(tempfile.mkdtemp(), "cache")
+    >>> if compiler():
+    ...     import array
+    ...     out = array.array("d", [0.0])
+    ...     load_extension(name, src, d).eval(array.array("d", [1.5]), out)
+    ...     assert out[0] == 3.0 and os.path.exists(os.path.join(d, name + ".sha256"))
+    """
+    d = cache_dir(directory)
+    key = (d, modname)
+    with _LOCKS_GUARD:
+        lock = _LOCKS.setdefault(key, threading.Lock())
+    with lock:
+        if key in _LOADED:
+            return _LOADED[key]
+        path = _verified(d, modname) or _compile(d, modname, source, include_dirs)
+        # libgomp reads its settings when it is first loaded (with the first
+        # compiled module). Its default busy-wait after a parallel loop steals a
+        # core from the caller on small machines and in Jupyter; passive waiting
+        # costs nothing measurable here. A user's own setting is respected.
+        os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+        loader = importlib.machinery.ExtensionFileLoader(modname, path)
+        spec = importlib.util.spec_from_file_location(modname, path, loader=loader)
+        try:
+            module = importlib.util.module_from_spec(spec)
+            loader.exec_module(module)
+        except ImportError as exc:
+            raise CompileError(f"the compiled module {path!r} does not load: {exc}; {_NO_C}") from None
+        _LOADED[key] = module
+        return module

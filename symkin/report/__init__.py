@@ -1,0 +1,14 @@
+"""Documents: the width estimate, the layout, :class:`Derivation` (LaTeX / Markdown / text), the
+derivations of serial arms and Euler sequences, loop documents and Jupyter display.
+"""
+
+from ..lazy import attach
+
+__getattr__, __dir__, __all__ = attach(__name__, {
+    "tex_width": ".tex_width", "Layout": ".layout", "Row": ".layout", "entry_label": ".layout",
+    "Derivation": ".document", "Tex": ".document", "PAGE_WIDTHS": ".document",
+    "robot_derivation": ".derivations", "euler_derivation": ".derivations", "dh_table_latex": ".derivations",
+    "dh_table_text": ".derivations", "dh_table_markdown": ".derivations", "frame_tex": ".derivations",
+    "WHAT": ".derivations", "derivation": ".loop_documents", "init_printing": ".jupyter",
+    "lecture_printer": ".jupyter", "lecture_latex": ".jupyter",
+})
