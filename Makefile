@@ -36,12 +36,15 @@ demo: $(STAMP_RUNTIME)
 	$(BIN)/symkin derive
 	$(BIN)/symkin demo
 
-# Everything: all three tiers, slow tests included, doctests and README.
+# Everything: the layers contract (import-linter, pyproject.toml), then all three tiers, slow tests
+# included, doctests and README.
 test: $(STAMP_TEST)
+	$(BIN)/lint-imports
 	$(BIN)/python -m pytest
 
 # The symbolic and numeric tiers without the slow tests (see conftest.py).
 test-fast: $(STAMP_TEST)
+	$(BIN)/lint-imports
 	$(BIN)/python -m pytest -m "not slow"
 
 notebooks: $(STAMP_NOTEBOOKS)

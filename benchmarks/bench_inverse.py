@@ -136,10 +136,10 @@ def bench_baxter(closed: bool) -> None:
     except (importlib.metadata.PackageNotFoundError, IndexError):
         print("    example-robot-data is not installed: skipped")
         return
-    from symkin.core import program
+    from symkin.model import form as program
 
     arm = _baxter()
-    tilts = program._tilts(arm) if hasattr(program, "_tilts") else "?"   # "?": a symkin before the estimate
+    tilts = program.tilts(arm)
     print(f"    {arm.dof} joints, {tilts} tilted constant rotation(s); prefers_program: {program.prefers_program(arm)}")
     forms = ["auto"] + (["closed"] if closed else [])
     for form in forms:

@@ -19,7 +19,7 @@ cos(beta)*alpha_dot + gamma_dot
 from . import moved_modules as _moved_modules
 from .lazy import attach as _attach
 
-__version__ = "0.1.0"
+from .version import __version__
 
 _moved_modules.install()
 
@@ -59,7 +59,8 @@ _NAMES = {
     **dict.fromkeys(["JointForces", "condition_number", "force_ellipsoid", "joint_forces", "manipulability",
                      "null_wrench", "velocity_ellipsoid"], ".kinematics.statics"),
     # numeric
-    **dict.fromkeys(["NumericFunction", "lambdify"], ".numeric.functions"),
+    **dict.fromkeys(["NumericFunction"], ".numeric.functions"),
+    "lambdify": ".numeric.dispatch",
     # parallel, io, report
     "ClosedLoop": ".parallel.mechanism",
     **dict.fromkeys(["URDFChain", "from_urdf"], ".io.urdf"),

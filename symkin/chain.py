@@ -358,10 +358,10 @@ class SerialChain:
             :class:`symkin.kinematics.velocities.FrameVelocity` per frame;
             ``"program"``: every link's ``[V; ω]`` as the columns of a
             :class:`symkin.core.program.Program` of named intermediates (linear
-            in the number of axes; :func:`symkin.core.program.velocities_program`);
-            ``"auto"``: the program from :data:`symkin.core.program.PROGRAM_DOF`
+            in the number of axes; :func:`symkin.kinematics.program_builders.velocities_program`);
+            ``"auto"``: the program from :data:`symkin.model.form.PROGRAM_DOF`
             joints on, or for inexact (decimal) angles
-            (:func:`symkin.core.program.prefers_program`).
+            (:func:`symkin.model.form.prefers_program`).
 
         Examples
         --------
@@ -371,7 +371,8 @@ class SerialChain:
         >>> planar_2r().link_velocities(form="program").shape   # [V; ω] of frames 1, 2, 3
         (6, 3)
         """
-        from .core.program import resolve_form, velocities_program
+        from .kinematics.program_builders import velocities_program
+        from .model.form import resolve_form
         from .kinematics.velocities import link_velocities
 
         if resolve_form(self, form) == "program":
@@ -421,9 +422,9 @@ class SerialChain:
             ``"program"``: a :class:`symkin.core.program.Program` of named
             intermediates, built link by link, linear in the number of axes;
             ``"auto"``: the program for inexact (decimal) angles, else
-            closed below :data:`symkin.core.program.PROGRAM_DOF` joints (a
+            closed below :data:`symkin.model.form.PROGRAM_DOF` joints (a
             tilted constant rotation counting as two: Baxter's arm),
-            program from there on (:func:`symkin.core.program.prefers_program`).
+            program from there on (:func:`symkin.model.form.prefers_program`).
             The result's ``form`` says which.
         progress : callable, optional
             ``progress(i, n)`` while a program is built.
@@ -438,7 +439,8 @@ class SerialChain:
         'program'
         """
         from .kinematics.jacobian import jacobian
-        from .core.program import jacobian_program, resolve_form
+        from .kinematics.program_builders import jacobian_program
+        from .model.form import resolve_form
 
         plain = point is None and link is None and task is None
         if resolve_form(self, form, program_allowed=plain) == "program":
@@ -499,11 +501,11 @@ class SerialChain:
 
     def _one_up(self, what, frame, point, link, task, form, progress):
         from .kinematics import jacobian_derivatives as closed
-        from .core import program as program
+        from .model.form import resolve_form
         from .kinematics import derivative_programs as program_dot
 
         plain = point is None and link is None and task is None
-        if program.resolve_form(self, form, program_allowed=plain) == "program":
+        if resolve_form(self, form, program_allowed=plain) == "program":
             if not plain:
                 raise InputError("the program form is for the last frame's origin, all six rows: "
                                  "point, link and task need form='closed'")

@@ -45,8 +45,8 @@ import sys
 
 import sympy as sp
 
-from . import __version__
 from .errors import SymkinError
+from .version import __version__
 
 _EULER_NAMES = ("alpha", "beta", "gamma")
 
@@ -233,13 +233,14 @@ def _cmd_derive(args) -> int:
         raise _Usage(f"unexpected argument {args.sequence!r} after the robot name")
     if args.extrinsic:
         raise _Usage("--extrinsic is for Euler angles: symkin derive euler SEQ --extrinsic")
-    from . import parallel as parallel
+    from .parallel.mechanism import ClosedLoop
+    from .report import loop_documents
 
     mech, source = _robot(target, args.tip, not args.no_snap)
-    if isinstance(mech, parallel.ClosedLoop):
+    if isinstance(mech, ClosedLoop):
         what = args.what or "jacobian"
-        if what not in parallel.WHAT:
-            raise _Usage(f"for a parallel mechanism --what is one of {', '.join(parallel.WHAT)}, not {what!r}")
+        if what not in loop_documents.WHAT:
+            raise _Usage(f"for a parallel mechanism --what is one of {', '.join(loop_documents.WHAT)}, not {what!r}")
         if args.format not in ("text", "latex"):
             raise _Usage(f"parallel mechanisms are derived as --format text or latex, not {args.format}")
         if args.frame is not None:
@@ -248,7 +249,7 @@ def _cmd_derive(args) -> int:
         if args.steps:
             raise _Usage("--steps shows the propagation steps of a serial robot or the Euler-angle steps; "
                          "a closed mechanism's document has no steps")
-        _emit(parallel.derivation(mech, what), args.format, output, args)
+        _emit(mech.to_derivation(what), args.format, output, args)
         return 0
     chain = mech
     what = args.what or "velocities"
@@ -358,7 +359,8 @@ def _emit_code(chain, what, frame, fmt, output, progress, source=None, form="aut
         raise _Usage(f"--format {fmt} writes code for --what fk, jacobian or velocities, not {what}")
     name = f"{_ident(chain.name)}_{kind}"
     output = _output(output, name, fmt, source)
-    from .core.program import fk_program, resolve_form, twist_program
+    from .kinematics.program_builders import fk_program, twist_program
+    from .model.form import resolve_form
 
     program = resolve_form(chain, form) == "program"
     if program:  # named intermediates link by link: the statements of the generated code
@@ -417,14 +419,14 @@ def _write_or_print(text, output):
 def _cmd_robots(args) -> int:
     from .robots.serial import CATALOGUE
 
-    from . import parallel as parallel
+    from .parallel.catalogue import CATALOGUE as CLOSED
 
     rows = []
     for name, fn in sorted(CATALOGUE.items()):
         chain = fn()
         kinds = "".join(k if k != "fixed" else "" for k in chain.kinds)
         rows.append((name, kinds, (fn.__doc__ or "").strip().splitlines()[0]))
-    for name, fn in sorted(parallel.CATALOGUE.items()):
+    for name, fn in sorted(CLOSED.items()):
         rows.append((name, "closed", (fn.__doc__ or "").strip().splitlines()[0]))
     width = max(8, *(len(k) for _, k, _ in rows))
     for name, kinds, first in rows:

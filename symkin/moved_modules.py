@@ -67,7 +67,7 @@ MOVED = {
     "document": ("report.document",),
     "derive": ("report.derivations",),
     "display": ("report.jupyter",),
-    "expressions": ("io.grammar",),
+    "expressions": ("io.grammar", "io.safe_text"),
     "filetext": ("io.safe_text",),
     "robotfile": ("io.robot_file",),
     "mechanismfile": ("io.mechanism_file",),

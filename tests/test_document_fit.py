@@ -112,10 +112,9 @@ def test_euler_documents_with_steps_fit_the_page(seq, frame, intrinsic, tmp_path
 
 @pytest.mark.parametrize("name", ["four-bar", "five-bar", "3-rpr", "stewart"])
 def test_closed_mechanism_documents_fit_the_page(name, tmp_path):
-    from symkin import parallel
     from symkin.parallel.catalogue import get
 
-    _fits(parallel.derivation(get(name)(), "all"), tmp_path, f"{name}_all")
+    _fits(get(name)().to_derivation("all"), tmp_path, f"{name}_all")
 
 
 def _readme_block(lang: str, after: str) -> str:

@@ -23,7 +23,8 @@ from hypothesis import strategies as st
 from symkin import SerialChain, coordinates
 from symkin.io.urdf import from_urdf
 from symkin.model.joints import Fixed, Link, Mimic, Prismatic, Revolute, transform
-from symkin.core.program import Program, statics_program
+from symkin.core.program import Program
+from symkin.kinematics.program_builders import statics_program
 from symkin.spatial.rotations import rot
 
 from _fd import FD_ATOL, fd_along, fd_jacobian, fk_function

@@ -33,7 +33,7 @@ import sympy as sp
 import symkin
 import symkin.kinematics.inverse
 from symkin import SerialChain, coordinates, robots
-from symkin.core.program import prefers_program
+from symkin.model.form import prefers_program
 from symkin.robots.random_chains import random_dh_chain
 from symkin.kinematics.statics import manipulability, manipulability_gradient
 

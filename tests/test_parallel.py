@@ -28,7 +28,6 @@ from symkin.chain import Link, Prismatic, Revolute
 from symkin.parallel import (
     ClosedLoop,
     MechanismError,
-    derivation,
     five_bar,
     five_bar_ik,
     four_bar,
@@ -37,6 +36,7 @@ from symkin.parallel import (
     three_rpr,
 )
 from symkin.core.simplification import is_trig_zero, trig_equal
+from symkin.report.loop_documents import derivation
 
 pytestmark = pytest.mark.symbolic
 

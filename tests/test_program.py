@@ -12,7 +12,9 @@ import pytest
 import sympy as sp
 
 from symkin import robots
-from symkin.core.program import PROGRAM_DOF, Program, fk_program, jacobian_program
+from symkin.core.program import Program
+from symkin.kinematics.program_builders import fk_program, jacobian_program
+from symkin.model.form import PROGRAM_DOF
 from symkin.robots.random_chains import random_dh_chain
 
 from _slow import NUMERIC_SLOW_ARMS, slow_when
@@ -125,7 +127,7 @@ def test_auto_form_and_its_errors():
     # a decimal twist angle (not a multiple of pi/2 written exactly): the program at any length, with
     # cos(0.3) folded to a number; the closed form agrees
     from symkin import SerialChain, coordinates
-    from symkin.core.program import prefers_program
+    from symkin.model.form import prefers_program
     q = coordinates("q_1:4")
     dec = SerialChain.from_dh([dict(alpha=0, a=0, d=0, theta=q[0]), dict(alpha=sp.Rational(3, 10), a=1, d=0,
                                                                            theta=q[1]),

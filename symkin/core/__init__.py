@@ -20,9 +20,6 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "SafeLatexPrinter": ".latex", "latex": ".latex", "quantity": ".latex", "escape_text": ".latex",
     "escape_math": ".latex", "name_latex": ".latex", "compact_index": ".latex", "as_printable": ".latex",
     "MatrixResult": ".results", "ArrayResult": ".results", "FrameVector": ".results",
-    "AngularQuantity": ".results", "Program": ".program", "prefers_program": ".program",
-    "resolve_form": ".program", "FORMS": ".program", "jacobian_program": ".program", "fk_program": ".program",
-    "twist_program": ".program", "statics_program": ".program", "velocities_program": ".program",
-    "PROGRAM_DOF": ".program", "wrench_symbols": ".program", "c_code": ".code_export",
+    "AngularQuantity": ".results", "Program": ".program", "c_code": ".code_export",
     "python_code": ".code_export", "write_c": ".code_export", "write_python": ".code_export",
 })

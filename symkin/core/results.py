@@ -97,7 +97,7 @@ class _Result:
         >>> f([0, 0, 0, 0, 0, 0]).shape
         (6, 6)
         """
-        from ..numeric.functions import lambdify
+        from ..numeric.dispatch import lambdify
 
         if params is None:
             params = self._default_params()

@@ -521,15 +521,3 @@ def expr_text_any(e) -> str:
     if not ok:
         raise RobotFileError(f"cannot write {e} in the mechanism-file grammar")
     return text
-
-
-_MOVED = {"read_text", "load_toml", "name_list", "toml_string"}
-
-
-def __getattr__(name):
-    """The file-level helpers moved to :mod:`symkin.io.safe_text` stay importable from here."""
-    if name in _MOVED:
-        from . import safe_text as filetext
-
-        return getattr(filetext, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -22,6 +22,9 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "DAMPING": ".inverse", "JointForces": ".statics", "joint_forces": ".statics",
     "manipulability": ".statics", "manipulability_gradient": ".statics", "condition_number": ".statics",
     "velocity_ellipsoid": ".statics", "force_ellipsoid": ".statics", "null_wrench": ".statics",
-    "redundant_families": ".redundant_families", "jacobian_dot_program": ".derivative_programs",
+    "redundant_families": ".redundant_families", "fk_program": ".program_builders",
+    "jacobian_program": ".program_builders", "twist_program": ".program_builders",
+    "statics_program": ".program_builders", "velocities_program": ".program_builders",
+    "wrench_symbols": ".program_builders", "jacobian_dot_program": ".derivative_programs",
     "jacobian_dot_rates_program": ".derivative_programs", "hessian_program": ".derivative_programs",
 })

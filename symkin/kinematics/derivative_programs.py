@@ -1,7 +1,7 @@
 r"""Program forms one derivative up: ``J̇``, ``J̇ q̇`` and the Hessian of long chains.
 
 The same structure as the closed forms of :mod:`symkin.kinematics.jacobian_derivatives`, on the
-named columns of the Jacobian's program (:func:`symkin.core.program.jacobian_program`):
+named columns of the Jacobian's program (:func:`symkin.kinematics.program_builders.jacobian_program`):
 with ``W_i = Σ_{j ≤ i} z_j q̇_j`` (named ``omega_i``, the angular velocity
 of the link after joint ``i``) and ``S_i = Σ_{j > i} J_{v,j} q̇_j`` (named
 ``nu_i``, the velocity the later joints give the tip), both summed as
@@ -36,7 +36,7 @@ import sympy as sp
 
 from ..core.program import Program
 from ..core.coordinates import time_derivative
-from .program_propagation import _columns, axis_map, combine
+from .program_propagation import columns, axis_map, combine
 
 __all__ = ["jacobian_dot_program", "jacobian_dot_rates_program", "hessian_program"]
 
@@ -53,7 +53,7 @@ def _named_columns(chain, progress, max_ops):
     joints' own values ``θ`` and mapped to the coordinates with ``E``
     (:func:`symkin.kinematics.program_propagation.axis_map`) at the end.
     """
-    w, cols = _columns(chain, progress, max_ops)
+    w, cols = columns(chain, progress, max_ops)
     b = w.b
     kinds = [a.kind for a in w.axes]
     Jv, z = [], []

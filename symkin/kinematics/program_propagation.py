@@ -1,11 +1,11 @@
 """The propagation behind the program form: named quantities link by link, parallel axes merged.
 
-:class:`_Walk` goes down a chain keeping each frame as a named rotation
+:class:`Walk` goes down a chain keeping each frame as a named rotation
 times a pending rotation about one axis (so rotations about parallel axes
-are summed as angles before anything is named), and :func:`_columns` builds
+are summed as angles before anything is named), and :func:`columns` builds
 the Jacobian's columns from it, from the tip backwards. :mod:`symkin.core.program`
-wraps the results as :class:`symkin.core.program.Program` values; nothing here is
-public.
+and :mod:`symkin.kinematics.program_builders` wrap the results as :class:`symkin.Program` values;
+nothing here is public API (the names without an underscore are shared within symkin).
 
 References
 ----------
@@ -21,13 +21,10 @@ import sympy as sp
 from ..core.coordinates import Coordinate
 from ..spatial.rotations import rot
 from ..errors import InputError
-
-def _constant_trig(e) -> set:
-    """``cos(3927/2500)``, ``sin(0.2618)``: trigonometric functions of a number that SymPy left unevaluated."""
-    return {f for f in sp.sympify(e).atoms(sp.sin, sp.cos, sp.tan) if f.args[0].is_number}
+from ..model.form import constant_trig
 
 
-def _fold(e):
+def fold(e):
     """``cos(3927/2500)`` → a 30-digit float, so the products it enters fold as the propagation goes.
 
     In an entry that is inexact already (it holds a float), constant
@@ -36,13 +33,13 @@ def _fold(e):
     product they enter carries them along and the program grows tenfold.
     """
     e = sp.sympify(e)
-    rep = {f: f.evalf(30) for f in _constant_trig(e)}
+    rep = {f: f.evalf(30) for f in constant_trig(e)}
     if e.has(sp.Float):
         rep.update({p: p.evalf(30) for p in e.atoms(sp.Pow) if p.is_number and not p.is_Rational})
     return e.xreplace(rep) if rep else e
 
 
-class _Builder:
+class Builder:
     """Names intermediates as they are made; atoms and ±atom are not named (they cost nothing)."""
 
     def __init__(self, taken):
@@ -70,7 +67,7 @@ class _Builder:
         return s
 
 
-def _trig_names(b, expr, cache):
+def trig_names(b, expr, cache):
     """Name ``cos``/``sin`` of coordinate arguments in ``expr`` (``c_3``, ``s_3``), once each."""
     rep = {}
     for f in expr.atoms(sp.cos, sp.sin):
@@ -123,7 +120,7 @@ def _parallel(u, a) -> int:
     return 0
 
 
-class _Walk:
+class Walk:
     r"""Base-frame kinematics link by link, with rotations about one axis merged before they are named.
 
     The chain is cut into *groups*. Within a group the rotation of the
@@ -145,7 +142,7 @@ class _Walk:
 
     def __init__(self, chain, progress=None, max_ops=None):
         self.chain = chain
-        self.b = _Builder(set().union(*[l.transform().free_symbols for l in chain.links]) if chain.links else set())
+        self.b = Builder(set().union(*[l.transform().free_symbols for l in chain.links]) if chain.links else set())
         self.trig = {}
         self.trig_symbols = set()
         self.groups = []  # closed groups: (B, u at the end)
@@ -177,7 +174,7 @@ class _Walk:
         C1, e, phi, C2 = self.pending if pending is None else pending
         if e is None:
             return C1
-        R = rot(e, phi).applyfunc(lambda x: _trig_names(self.b, x, self.trig))
+        R = rot(e, phi).applyfunc(lambda x: trig_names(self.b, x, self.trig))
         self.trig_symbols.update(self.trig.values())
         return (C1 * R * C2).applyfunc(sp.expand)
 
@@ -202,7 +199,7 @@ class _Walk:
         self.pending, self.u = (sp.eye(3), None, sp.S.Zero, sp.eye(3)), sp.zeros(3, 1)
 
     def _constant(self, T):
-        T = T.applyfunc(_fold)
+        T = T.applyfunc(fold)
         t = T[:3, 3]
         if any(e != 0 for e in t):
             self.u = (self.u + self._M() * t).applyfunc(sp.expand)
@@ -217,7 +214,7 @@ class _Walk:
         if joint.moves == "R":
             axis = sp.Matrix(joint.axis)
             C1, e, phi, C2 = self.pending
-            after = (C2 * link.pre[:3, :3].applyfunc(_fold) * axis).applyfunc(sp.expand)
+            after = (C2 * link.pre[:3, :3].applyfunc(fold) * axis).applyfunc(sp.expand)
             sign = 0 if e is None else _parallel(after, e)  # the joint turns about the pending axis: merge
             if e is not None and not sign:
                 self._flush(i - 1)  # names {0}_{i-1}[R]
@@ -285,14 +282,14 @@ class _Walk:
         return self._frames[j]
 
 
-def _columns(chain, progress=None, max_ops=None):
+def columns(chain, progress=None, max_ops=None):
     """The walk and the unit-rate columns of its axes in {0} (6 entries each, one per moving joint).
 
     Column ``a`` is the twist that joint ``a`` gives the tip at unit rate of
     its own value (``θ̇_a = 1``), in terms of the walk's named quantities;
     :func:`axis_map` turns them into the coordinates' columns.
     """
-    w = _Walk(chain, progress, max_ops)
+    w = Walk(chain, progress, max_ops)
     b = w.b
     cols, made = {}, {}
     # From the tip backwards, each vector from a rotary axis to the tip described in the axes of its

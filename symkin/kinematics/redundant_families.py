@@ -59,7 +59,7 @@ _ANGLES = (sp.S.Zero, sp.pi / 2, sp.pi, -sp.pi / 2)
 
 def _numeric_matrix(A, coords, params):
     """``f(Q) -> (k, m, n)`` with parameters at their values (random positive where none)."""
-    from ..numeric.functions import lambdify
+    from ..numeric.dispatch import lambdify
 
     rng = np.random.default_rng(20261216)
     by_name = {str(k): v for k, v in (params or {}).items()}

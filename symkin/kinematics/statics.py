@@ -106,8 +106,8 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
         ``τ = Jᵀ F`` or the inward link-by-link recursion.
     form : {"auto", "closed", "program"}
         For ``method="jacobian"``: closed forms, or ``τ = Jᵀ F`` on the
-        Jacobian's program (:func:`symkin.core.program.statics_program`); ``"auto"``
-        takes the program where :func:`symkin.core.program.prefers_program` does
+        Jacobian's program (:func:`symkin.kinematics.program_builders.statics_program`); ``"auto"``
+        takes the program where :func:`symkin.model.form.prefers_program` does
         (long chains, decimal angles).
 
     Returns
@@ -129,7 +129,8 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
     >>> (tj - tp).applyfunc(sp.simplify) == sp.zeros(3, 1)
     True
     """
-    from ..core.program import resolve_form, statics_program, wrench_symbols
+    from .program_builders import statics_program, wrench_symbols
+    from ..model.form import resolve_form
 
     program = resolve_form(chain, form, program_allowed=method == "jacobian") == "program"
     if program and method != "jacobian":

@@ -291,9 +291,9 @@ def _jax_with_c(fn, pure):
     import jaxlib
     from jax import lax
 
-    from .functions import _build_c
+    from .functions import build_c
 
-    module, _ = _build_c(fn, xla_ffi=jaxlib.__version__, include_dirs=[jax.ffi.include_dir()])
+    module, _ = build_c(fn, xla_ffi=jaxlib.__version__, include_dirs=[jax.ffi.include_dir()])
     name = module.__name__                       # a hash of the source: one target per kernel and jaxlib
     with _XLA_LOCK:
         if name not in _XLA_TARGETS:
@@ -326,7 +326,7 @@ def _torch_with_c(fn, pure):
 
     from .functions import NumericFunction
 
-    recipe = list(fn._recipe)
+    recipe = list(fn.recipe)
     recipe[4] = "c"
     kernel = NumericFunction(*recipe)._kernel    # raises CompileError without a compiler
     shape = tuple(fn.shape)
@@ -411,7 +411,6 @@ def casadi_function(fn, name: str = "f"):
     Hessian's ``(n, 6, n)`` as ``n × 6n``, CasADi matrices being 2-D).
     """
     ca = require("casadi")
-    from ..core.coordinates import Coordinate
 
     env, inputs, names = {}, [], []
     i = 0
@@ -422,9 +421,10 @@ def casadi_function(fn, name: str = "f"):
         for j, s in enumerate(syms):
             env[s] = sx[j]
         inputs.append(sx)
-        orders = {s.order for s in syms if isinstance(s, Coordinate)}
-        base = {0: "q", 1: "q_dot", 2: "q_ddot"}.get(orders.pop()) if len(orders) == 1 and all(
-            isinstance(s, Coordinate) for s in syms) else None
+        # a joint coordinate and its rates carry their time-derivative order (symkin.Coordinate.order);
+        # numeric knows no coordinates, only that attribute
+        orders = {getattr(s, "order", None) for s in syms}
+        base = {0: "q", 1: "q_dot", 2: "q_ddot"}.get(orders.pop()) if len(orders) == 1 else None
         names.append(base if base and base not in names else f"x{k}")
     reps, reduced = fn.cse
     for s, e in reps:
@@ -536,10 +536,10 @@ class CasadiCall:
 
     def _checked(self, a, v):
         """``v`` as ``a.size`` real numbers, or an error naming the argument."""
-        from .functions import _as_real_array
+        from .functions import as_real_array
 
         name = self.function.name_in()[next(i for i, b in enumerate(self._args) if b is a)]
-        w = _as_real_array(v, name)
+        w = as_real_array(v, name)
         if w.size != a.size or (w.ndim > 1 and max(w.shape) != w.size):
             raise InputError(f"argument {name!r} needs {a.size} numbers (a vector), got shape {w.shape}")
         return w.reshape(a.shape)

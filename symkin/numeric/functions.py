@@ -62,7 +62,7 @@ from sympy.printing.c import C99CodePrinter
 from .c_build import C_BLOCK, C_FLAGS, CompileError, extension_source, load_extension  # noqa: F401 (C_FLAGS)
 from ..errors import InputError, InputTypeError, ShapeError
 
-__all__ = ["lambdify", "NumericFunction", "c_available", "CompileError", "prepare", "prepare_program", "param_map",
+__all__ = ["NumericFunction", "RECIPE_VERSION", "from_recipe", "as_real_array", "build_c", "c_available", "CompileError", "prepare", "prepare_program", "param_map",
            "c_kernel_body", "c_block_body"]
 
 
@@ -186,10 +186,13 @@ class NumericFunction:
         Arithmetic operations of the generated code (after CSE).
     source : str
         The generated code (Python for numpy, C for c).
+    recipe : tuple
+        What rebuilds it (symbols, argument spec, entries, shape, backend,
+        statements): a pickle holds this and :data:`RECIPE_VERSION`.
     """
 
     def __init__(self, flat, spec, entries, shape, backend, program=None):
-        self._recipe = (tuple(flat), tuple(spec), tuple(entries), tuple(shape), backend,
+        self.recipe = (tuple(flat), tuple(spec), tuple(entries), tuple(shape), backend,
                         None if program is None else (tuple(program[0]), tuple(program[1])))
         self.symbols = tuple(flat)
         self.spec = tuple(spec)
@@ -209,13 +212,13 @@ class NumericFunction:
         self.fallback_reason = None
         if backend == "c-or-numpy":
             try:
-                self._module, self.source = _build_c(self)
+                self._module, self.source = build_c(self)
                 backend = "c"
             except CompileError as exc:
                 self.fallback_reason = str(exc)
                 backend = "numpy"
         elif backend == "c":
-            self._module, self.source = _build_c(self)
+            self._module, self.source = build_c(self)
         self.backend = backend
         if backend == "numpy":
             sub = dict(zip(flat, dummies))
@@ -235,14 +238,14 @@ class NumericFunction:
             names = ", ".join(n for n, _ in self.spec)
             raise InputTypeError(f"expected {len(self.spec)} argument(s) ({names}), got {len(values)}")
         if len(values) == 1 and self.spec[0][1] is not None:
-            x = _as_real_array(values[0], self.spec[0][0])
+            x = as_real_array(values[0], self.spec[0][0])
             if x.shape[-1:] != (self.spec[0][1],):
                 raise ShapeError(
                     f"argument {self.spec[0][0]!r} needs a last axis of length {self.spec[0][1]}, got shape {x.shape}")
             return x
         pieces = []
         for (name, k), v in zip(self.spec, values):
-            a = _as_real_array(v, name)
+            a = as_real_array(v, name)
             if k is None:
                 a = a[..., None]
             elif a.shape[-1:] != (k,):
@@ -333,14 +336,40 @@ class NumericFunction:
     def __reduce__(self):
         # pickled as its recipe (symbols, statements): a Dask worker rebuilds it, the C backend from the
         # verified on-disk cache where it shares the machine's file system, compiling once otherwise
-        return (NumericFunction, self._recipe)
+        return (from_recipe, (RECIPE_VERSION, self.recipe))
 
     def __repr__(self):
         ins = ", ".join(n for n, _ in self.spec)
         return f"<NumericFunction ({ins}) -> {self.shape}, backend={self.backend}, {self.ops} ops>"
 
 
-def _as_real_array(v, name):
+#: The layout of :attr:`NumericFunction.recipe` (what a pickle holds); a pickle of another layout is refused.
+RECIPE_VERSION = 1
+
+
+def from_recipe(version, recipe) -> "NumericFunction":
+    """The :class:`NumericFunction` a pickle holds: its recipe, checked against :data:`RECIPE_VERSION`.
+
+    Examples
+    --------
+    >>> import pickle, sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> f = NumericFunction(*prepare([x], sp.cos(x), None), "numpy")
+    >>> float(pickle.loads(pickle.dumps(f))(0.0))
+    1.0
+    >>> from_recipe(0, f.recipe)
+    Traceback (most recent call last):
+    ...
+    symkin.InputError: this numeric function was pickled with recipe version 0; this symkin reads version 1: lambdify the result again
+    """
+    if version != RECIPE_VERSION:
+        raise InputError(f"this numeric function was pickled with recipe version {version}; this symkin reads "
+                         f"version {RECIPE_VERSION}: lambdify the result again")
+    return NumericFunction(*recipe)
+
+
+def as_real_array(v, name):
+    """``v`` as a float64 array, or an error naming the argument (non-numeric data, complex numbers)."""
     try:
         a = np.asarray(v)
     except Exception as exc:  # noqa: BLE001 - report what numpy said
@@ -348,88 +377,6 @@ def _as_real_array(v, name):
     if a.dtype.kind not in "biuf":
         raise InputTypeError(f"argument {name!r} must be real numbers, got dtype {a.dtype}")
     return a.astype(np.float64, copy=False)
-
-
-def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None, kernel: str = "auto"
-             ) -> NumericFunction:
-    """Turn a symbolic result into a fast, broadcasting numeric function.
-
-    Parameters
-    ----------
-    args : symbol, sequence of symbols, or sequence of those
-        As in ``sympy.lambdify``; a sequence (e.g. ``chain.coordinates``)
-        becomes one array argument whose last axis holds its symbols.
-    expr : expression, Matrix, or list
-    backend : {"numpy", "c", "c-or-numpy", "jax", "torch", "casadi"}
-        ``"c-or-numpy"`` asks for the C backend and falls back to numpy
-        where it cannot compile (the result's ``backend`` and
-        ``fallback_reason`` say what happened). ``"jax"``, ``"torch"`` and
-        ``"casadi"`` need their extras and return a
-        :class:`symkin.numeric.array_backends.ArrayFunction` or a ``casadi.Function``
-        (see :mod:`symkin.numeric.array_backends`).
-    params : mapping, optional
-        Values for parameters (link lengths), substituted before code
-        generation; keys are symbols or their names.
-    kernel : {"auto", "c", "array"}
-        For ``"jax"`` and ``"torch"``: whether float64 on the CPU runs the C
-        kernel (``"auto"``: where it compiles) or always the element-wise
-        program (``"array"``: what ``jax.export`` and sharded inputs need);
-        see :class:`symkin.numeric.array_backends.ArrayFunction`.
-
-    Returns
-    -------
-    NumericFunction
-        ``f(*values, out=None)``; inputs of broadcast shape ``S`` give
-        ``S + shape``.
-
-    Raises
-    ------
-    ValueError
-        If a free symbol is left that is neither an argument nor a parameter.
-    CompileError
-        For ``backend="c"`` without a C compiler, with an unusable cache
-        directory or a failed compilation (one message saying what to do).
-    TypeError, ShapeError
-        At call time, for a wrong number of arguments, non-numeric data,
-        shapes that do not broadcast, or an ``out`` of the wrong shape or
-        layout or overlapping the input.
-
-    Examples
-    --------
-    >>> import numpy as np, sympy as sp, symkin
-    >>> x, = symkin.coordinates("x")
-    >>> l = sp.Symbol("l")
-    >>> f = symkin.lambdify([x], sp.Matrix([[l*sp.cos(x), 0], [0, 1]]), params={"l": 2})
-    >>> f(np.array([0.0, np.pi])).round(12).tolist()
-    [[[2.0, 0.0], [0.0, 1.0]], [[-2.0, 0.0], [0.0, 1.0]]]
-    >>> g = symkin.lambdify([x], sp.cos(x), backend="c-or-numpy")  # C where it compiles
-    >>> g.backend in ("c", "numpy"), float(g(0.0))
-    (True, 1.0)
-    """
-    other = backend if backend in ("jax", "torch", "casadi") else None
-    if other is not None:
-        from .array_backends import require
-
-        require(other)  # a missing extra says which one before any work
-        backend = "numpy"
-    elif backend not in ("numpy", "c", "c-or-numpy"):
-        raise InputError(f"unknown backend {backend!r}; expected 'numpy', 'c', 'c-or-numpy', 'jax', 'torch' or "
-                         "'casadi'")
-    if getattr(expr, "form", None) == "program":  # a symkin.core.program.Program: its statements are the code
-        flat, spec, entries, shape, reps = prepare_program(args, expr, params)
-        fn = NumericFunction(flat, spec, entries, shape, backend, program=(reps, entries))
-    else:
-        flat, spec, entries, shape = prepare(args, expr, params)
-        fn = NumericFunction(flat, spec, entries, shape, backend)
-    if other == "casadi":
-        from .array_backends import casadi_function
-
-        return casadi_function(fn)
-    if other is not None:
-        from .array_backends import array_function
-
-        return array_function(fn, other, kernel)
-    return fn
 
 
 def prepare_program(args, program, params):
@@ -526,7 +473,7 @@ def c_block_body(symbols, entries, block: int, n_in: int, n_out: int, indent="  
     return "\n".join(lines)
 
 
-def _build_c(fn, xla_ffi=None, include_dirs=()):
+def build_c(fn, xla_ffi=None, include_dirs=()):
     body = c_kernel_body(fn.symbols, fn.entries, cse=fn.cse)
     block_body = c_block_body(fn.symbols, fn.entries, C_BLOCK, fn.n_inputs, fn.n_outputs, cse=fn.cse)
     modname, source = extension_source(fn.n_inputs, fn.n_outputs, body, block_body, xla_ffi=xla_ffi)
@@ -545,7 +492,7 @@ def c_available() -> bool:
     """
     try:
         x = sp.Symbol("x")
-        f = lambdify([x], sp.cos(x), backend="c")
+        f = NumericFunction(*prepare([x], sp.cos(x), None), "c")
         return bool(abs(f(0.0) - 1.0) < 1e-15)
     except (CompileError, OSError, ImportError):
         return False

@@ -45,12 +45,24 @@ Examples
 
 from __future__ import annotations
 
-from .mechanism import ClosedLoop, LoopMatrix, LoopVelocity, SingularityAnalysis, TypedSingularity
-from ..errors import MechanismError
-from .serial_legs import platform_twist_jacobian
-from ..report.loop_documents import WHAT, derivation
-from .catalogue import CATALOGUE, five_bar, five_bar_ik, four_bar, get, stewart_gough, three_rpr
+import warnings
 
-__all__ = ["MechanismError", "ClosedLoop", "LoopVelocity", "LoopMatrix", "TypedSingularity", "SingularityAnalysis",
-           "derivation", "platform_twist_jacobian", "four_bar", "five_bar", "five_bar_ik", "three_rpr", "stewart_gough",
-           "CATALOGUE", "get", "WHAT"]
+from ..lazy import attach
+
+_getattr, __dir__, __all__ = attach(__name__, {
+    "ClosedLoop": ".mechanism", "LoopMatrix": ".mechanism", "LoopVelocity": ".mechanism",
+    "SingularityAnalysis": ".mechanism", "TypedSingularity": ".mechanism", "KINDS": ".mechanism",
+    "MechanismError": "..errors", "platform_twist_jacobian": ".serial_legs",
+    "CATALOGUE": ".catalogue", "five_bar": ".catalogue", "five_bar_ik": ".catalogue", "four_bar": ".catalogue",
+    "get": ".catalogue", "stewart_gough": ".catalogue", "three_rpr": ".catalogue",
+})
+
+
+def __getattr__(name):
+    if name in ("derivation", "WHAT"):  # symkin 0.1 exported the loop document here; it is a report now
+        warnings.warn(f"symkin.parallel.{name} is deprecated: use mechanism.to_derivation(what) "
+                      f"(or symkin.report.loop_documents.{name})", DeprecationWarning, stacklevel=2)
+        import importlib
+
+        return getattr(importlib.import_module("symkin.report.loop_documents"), name)
+    return _getattr(name)

@@ -484,7 +484,7 @@ class ClosedLoop:
 
         ``params`` defaults to :attr:`parameters`; see :func:`symkin.lambdify`.
         """
-        from ..numeric.functions import lambdify
+        from ..numeric.dispatch import lambdify
 
         if isinstance(expr, str):
             expr = {"J_x": self.velocity().J_x, "J_theta": self.velocity().J_theta,

@@ -165,9 +165,9 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
         For fk, jacobian, velocities (the last frame's twist) and statics:
         closed forms, or the program form (named intermediates link by
         link, :mod:`symkin.core.program`); ``"auto"`` takes the program form from
-        :data:`symkin.core.program.PROGRAM_DOF` joints on (a tilted constant
+        :data:`symkin.model.form.PROGRAM_DOF` joints on (a tilted constant
         rotation counting as two joints) and for decimal angles
-        (:func:`symkin.core.program.prefers_program`).
+        (:func:`symkin.model.form.prefers_program`).
 
     References
     ----------
@@ -180,7 +180,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     >>> sum(lhs.startswith("{}^{2}_{1}") for lhs, _ in doc.equations)
     1
     """
-    from ..core.program import resolve_form
+    from ..model.form import resolve_form
 
     if what not in WHAT:
         raise InputError(f"--what must be one of {', '.join(WHAT)} here, not {what!r}")
@@ -269,7 +269,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
 
 
 def _program_sections(doc, chain, what, j, progress):
-    from ..core.program import fk_program, statics_program, twist_program
+    from ..kinematics.program_builders import fk_program, statics_program, twist_program
 
     N = chain.n_frames
     if what == "fk":

@@ -472,7 +472,7 @@ CATALOGUE = {
 }
 
 
-#: Catalogue arms with :data:`symkin.core.program.PROGRAM_DOF` joints or more: ``chain.jacobian()``
+#: Catalogue arms with :data:`symkin.model.form.PROGRAM_DOF` joints or more: ``chain.jacobian()``
 #: gives them in program form, and their closed forms take seconds (tests of closed-form
 #: properties leave them out; ``tests/test_catalogue_scale.py`` and ``tests/test_program.py`` take them).
 LONG_CHAINS = ("mobile-iiwa", "snake20")
