@@ -45,7 +45,8 @@ _NAMES = {
     **dict.fromkeys(["Omega_L", "Omega_R", "euler_rate_matrix", "euler_singularities", "omega_body", "omega_space",
                      "point_velocity"], ".spatial.angular_velocity"),
     # model
-    **dict.fromkeys(["Joint", "Revolute", "Prismatic", "Fixed", "Mimic", "Link"], ".model.joints"),
+    **dict.fromkeys(["Joint", "Revolute", "Prismatic", "Fixed", "Mimic", "Step", "Link"], ".model.joints"),
+    "ChainModel": ".model.chain_model",
     "SerialChain": ".chain",
     # kinematics
     **dict.fromkeys(["FrameVelocity", "LinkVelocities", "link_velocities"], ".kinematics.velocities"),

@@ -189,15 +189,15 @@ def test_task_and_rows_are_checked():
 
 @pytest.fixture
 def derivations(monkeypatch):
-    """Every call of symkin.kinematics.inverse.inverse_jacobian (the derivation), as (frame, task)."""
+    """Every derivation of a closed-form inverse (symkin.kinematics.inverse._inverse, behind the store), as (frame, task)."""
     calls = []
-    original = symkin.kinematics.inverse.inverse_jacobian
+    original = symkin.kinematics.inverse._inverse
 
     def counting(chain, frame=None, task=None):
         calls.append((frame, task))
         return original(chain, frame, task)
 
-    monkeypatch.setattr(symkin.kinematics.inverse, "inverse_jacobian", counting)
+    monkeypatch.setattr(symkin.kinematics.inverse, "_inverse", counting)
     return calls
 
 

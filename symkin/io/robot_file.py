@@ -51,7 +51,7 @@ Examples
 >>> from symkin.io.robot_file import to_toml, from_toml
 >>> arm = robots.planar_3r()
 >>> back = from_toml(to_toml(arm))
->>> back.links == arm.links and back.parameters == arm.parameters
+>>> back.steps == arm.steps and back.parameters == arm.parameters
 True
 """
 
@@ -201,7 +201,7 @@ def from_toml(source, name: str | None = None) -> SerialChain:
     ... variables = ["q_1"]
     ... [[rows]]
     ... alpha = -90
-    ... theta = "q_1 + 45"''').links[0].dh
+    ... theta = "q_1 + 45"''').steps[0].dh
     ('modified', -pi/2, 0, 0, q_1 + pi/4)
     """
     where = name or "robot file"
@@ -322,12 +322,12 @@ def to_toml(chain: SerialChain) -> str:
     >>> print(to_toml(robots.planar_2r()).splitlines()[2])
     variables = ["theta_1", "theta_2"]
     """
-    if any(link.dh is None for link in chain.links):
+    if any(link.dh is None for link in chain.steps):
         raise RobotFileError("only chains built from DH rows can be written as TOML")
-    conv = chain.links[0].dh[0]
+    conv = chain.steps[0].dh[0]
     variables = [check_name(str(q), "to_toml: variables") for q in chain.coordinates]
     params = set(chain.parameters)
-    for link in chain.links:
+    for link in chain.steps:
         for e in link.dh[1:]:
             params |= {s for s in sp.sympify(e).free_symbols if not isinstance(s, Coordinate)}
     positive = sorted(check_name(s.name, "to_toml: parameters") for s in params if s.is_positive)
@@ -343,7 +343,7 @@ def to_toml(chain: SerialChain) -> str:
         for k in sorted(chain.parameters, key=lambda s: s.name):
             lines.append(f'{k.name} = "{expr_text(sp.sympify(chain.parameters[k]))}"')
         lines.append("")
-    for link in chain.links:
+    for link in chain.steps:
         _, alpha, a, d, theta = link.dh
         lines.append("[[rows]]")
         for key, val in (("alpha", alpha), ("a", a), ("d", d), ("theta", theta)):

@@ -69,7 +69,7 @@ Matrix([[-sin(theta_1), cos(theta_1)]])
 >>> bent = from_urdf('''<robot name="r"><link name="a"/><link name="b"/>
 ...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
 ...     <origin xyz="0.4318 -2.04e-11 0" rpy="1.5708 0 0"/></joint></robot>''')
->>> bent.links[0].pre
+>>> bent.steps[0].pre
 Matrix([
 [1, 0,  0, 2159/5000],
 [0, 0, -1,         0],
@@ -81,7 +81,7 @@ joint 'j1' xyz[1]: -2.04e-11 -> 0
 joint 'j1' rpy[0]: 1.5708 -> pi/2
 >>> from_urdf('''<robot name="r"><link name="a"/><link name="b"/>
 ...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
-...     <origin rpy="1.5708 0 0"/></joint></robot>''', snap=False).links[0].pre[1, 1]
+...     <origin rpy="1.5708 0 0"/></joint></robot>''', snap=False).steps[0].pre[1, 1]
 -3.6732051...e-6
 """
 
@@ -96,7 +96,8 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from ..chain import Fixed, Link, Prismatic, Revolute, SerialChain, transform
+from ..chain import SerialChain
+from ..model.joints import Fixed, Prismatic, Revolute, Step, transform
 from ..core.coordinates import Coordinate
 from ..errors import DHError
 from .grammar import MAX_FILE_BYTES, RobotFileError
@@ -177,6 +178,7 @@ class URDFChain(SerialChain):
     """
 
     snapped: tuple = ()
+    derived_class = SerialChain   # with_simplify / subs give plain chains (the snaps are this file's)
 
 _MOVING = {"revolute": "R", "continuous": "R", "prismatic": "P"}
 _TYPES = ("revolute", "continuous", "prismatic", "fixed")
@@ -490,7 +492,7 @@ def _steps(order, joints, snapper):
         except DHError as exc:
             raise RobotFileError(f"joint {_show(jn)}: {exc}") from None
         name = j.find("child").get("link")
-        steps.append(Link(joint, pre, sp.ImmutableMatrix.eye(4), name if name.isalnum() else None))
+        steps.append(Step(joint, pre, sp.ImmutableMatrix.eye(4), name if name.isalnum() else None))
     return steps
 
 

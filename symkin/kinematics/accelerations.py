@@ -47,6 +47,7 @@ from .velocities import FrameSequence, _aligned
 from ..core.results import FrameVector
 from ..core.simplification import CHAIN, matmul, simplify_with
 from ..errors import InputError
+from ..model.store import store_of
 
 __all__ = ["FrameAcceleration", "LinkAccelerations", "link_accelerations", "MAX_OPS"]
 
@@ -214,11 +215,19 @@ def link_accelerations(chain, simplify: Callable | str | None = CHAIN, progress:
     """
     if not chain.coordinates:
         raise InputError(f"{chain.name} has no moving joint: every frame is at rest, its accelerations are zero")
+    if (simplify == CHAIN or simplify is chain.simplifier) and max_ops == MAX_OPS:
+        return store_of(chain).get(("accelerations",),
+                                   lambda: _outward(chain, chain.simplifier, progress, max_ops))
+    return _outward(chain, simplify, progress, max_ops)
+
+
+def _outward(chain, simplify, progress, max_ops) -> LinkAccelerations:
+    """The outward recursion of the accelerations, uncached."""
     simp = partial(simplify_with, chain.simplifier if simplify == CHAIN else simplify)
     zero = sp.ImmutableMatrix.zeros(3, 1)
     w = wd = v = a = zero
     entries = [FrameAcceleration(0, zero, zero, 0, chain)]
-    for i, link in enumerate(chain.links, start=1):
+    for i, link in enumerate(chain.steps, start=1):
         w, wd, v, a = _rigid(link.pre[:3, :3], link.pre[:3, 3], w, wd, v, a)
         w, wd, v, a = _joint(link.joint, w, wd, v, a)
         w, wd, v, a = _rigid(link.post[:3, :3], link.post[:3, 3], w, wd, v, a)

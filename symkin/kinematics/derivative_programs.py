@@ -46,7 +46,11 @@ def _cross(a, b):
 
 
 def _named_columns(chain, progress, max_ops):
-    """The walk, the kinds, and each moving joint's unit-rate ``J_v`` and axis ``z`` as named 3-vectors.
+    """The walk and each moving joint's unit-rate ``J_v`` and angular part ``w`` as named 3-vectors.
+
+    ``w`` is the axis for a joint that turns and zero for one that slides
+    (the angular part of the joint's unit twist), so the formulas below
+    need no branch on the joint's type.
 
     One entry per moving joint (an axis of the walk, mimic joints
     included), not per coordinate: the derivatives are formed in the
@@ -55,21 +59,24 @@ def _named_columns(chain, progress, max_ops):
     """
     w, cols = columns(chain, progress, max_ops)
     b = w.b
-    kinds = [a.kind for a in w.axes]
     Jv, z = [], []
     for i, col in enumerate(cols):
         v = [b.name(sp.expand(col[k]), f"jv_{i + 1}_{'xyz'[k]}") for k in range(3)]
         Jv.append(v)
-        z.append(list(col[3:]) if kinds[i] == "R" else v)
-    return w, kinds, Jv, z
+        z.append(list(col[3:]))
+    return w, Jv, z
 
 
-def _jacobian(kinds, Jv, z):
-    """The 6 × n Jacobian in {0} from the named columns: ``[J_v; z]`` (rotary), ``[z; 0]`` (prismatic)."""
-    n = len(kinds)
+def _turns(z) -> bool:
+    return any(e != 0 for e in z)
+
+
+def _jacobian(Jv, z):
+    """The 6 × n Jacobian in {0} from the named columns ``[J_v; w]``."""
+    n = len(Jv)
     if not n:
         return sp.zeros(6, 0)
-    return sp.Matrix(6, n, lambda r, c: (Jv[c] + (z[c] if kinds[c] == "R" else [0, 0, 0]))[r])
+    return sp.Matrix(6, n, lambda r, c: (Jv[c] + z[c])[r])
 
 
 def _matrix(cols, rows=6):
@@ -95,12 +102,12 @@ def _in_frame(w, chain, frame, M, J, omega):
 
 def _jdot(chain, progress, max_ops):
     """``(walk, J̇, J, W)`` in {0} per coordinate; ``W[a]`` the angular velocity after axis ``a``."""
-    w, kinds, Jv, z = _named_columns(chain, progress, max_ops)
-    b, n = w.b, len(kinds)
+    w, Jv, z = _named_columns(chain, progress, max_ops)
+    b, n = w.b, len(Jv)
     qd = [ax.coefficient * ax.driver.rate for ax in w.axes]  # θ̇_a = (∂θ_a/∂q) q̇
     W, Ws = [0, 0, 0], []
     for i in range(n):
-        if kinds[i] == "R":
+        if _turns(z[i]):
             W = [b.name(sp.expand(W[k] + z[i][k] * qd[i]), f"omega_{i + 1}_{'xyz'[k]}") for k in range(3)]
         Ws.append(W)
     S, Ss = [0, 0, 0], [None] * n
@@ -109,13 +116,13 @@ def _jdot(chain, progress, max_ops):
         S = [b.name(sp.expand(S[k] + Jv[i][k] * qd[i]), f"nu_{i + 1}_{'xyz'[k]}") for k in range(3)]
     cols = []
     for i in range(n):
-        if kinds[i] == "R":
+        if _turns(z[i]):
             top = [x + y for x, y in zip(_cross(Ws[i], Jv[i]), _cross(z[i], Ss[i]))]
             cols.append(top + _cross(Ws[i], z[i]))
         else:
-            cols.append(_cross(Ws[i], z[i]) + [0, 0, 0])
+            cols.append(_cross(Ws[i], Jv[i]) + [0, 0, 0])
     E = axis_map(chain, w.axes)
-    Jt = _jacobian(kinds, Jv, z)
+    Jt = _jacobian(Jv, z)
     Jd = _in_coordinates(E, _matrix(cols))
     Ed = E.applyfunc(time_derivative)  # zero for joints θ = c q + o
     if any(e != 0 for e in Ed):
@@ -191,23 +198,21 @@ def hessian_program(chain, frame: int = 0, progress: Callable | None = None,
     ((6, 6, 6), True)
     """
     k = chain.check_index(frame)
-    w, kinds, Jv, z = _named_columns(chain, progress, max_ops)
-    n = len(kinds)
+    w, Jv, z = _named_columns(chain, progress, max_ops)
+    n = len(Jv)
     E = axis_map(chain, w.axes)
-    Jt = _jacobian(kinds, Jv, z)
+    Jt = _jacobian(Jv, z)
     J = _in_coordinates(E, Jt)
     Ht = []  # ∂J_θ/∂θ_j, one 6 × n block per moving joint
     for j in range(n):
         cols = []
         for i in range(n):
             dv = dw = [0, 0, 0]
-            if kinds[i] == "R":
-                if j <= i and kinds[j] == "R":
+            if j <= i:        # joint j turns axis i and the lever: [w_j × J_v,i; w_j × w_i]
+                if _turns(z[j]):
                     dv, dw = _cross(z[j], Jv[i]), _cross(z[j], z[i])
-                elif j > i:
-                    dv = _cross(z[i], Jv[j])
-            elif j < i and kinds[j] == "R":
-                dv = _cross(z[j], z[i])
+            elif _turns(z[i]):  # joint j moves the point only: [w_i × J_v,j; 0]
+                dv = _cross(z[i], Jv[j])
             cols.append(dv + dw)
         Ht.append(_matrix(cols))
     blocks = []
@@ -218,7 +223,7 @@ def hessian_program(chain, frame: int = 0, progress: Callable | None = None,
         if any(e != 0 for e in dE):
             Hc = (Hc + Jt * dE).applyfunc(sp.expand)
         # frame {k} turns with the rotary joints at or before it that q_c drives
-        turn = [E[j, c] * sp.Matrix(z[j]) for j in range(n) if kinds[j] == "R" and w.axes[j].frame <= k
+        turn = [E[j, c] * sp.Matrix(z[j]) for j in range(n) if _turns(z[j]) and w.axes[j].frame <= k
                 and E[j, c] != 0]
         omega = list(sum(turn[1:], turn[0]).applyfunc(sp.expand)) if turn else None
         blocks.append(_in_frame(w, chain, k, Hc, J if turn else None, omega))

@@ -52,7 +52,9 @@ import numpy as np
 import sympy as sp
 
 from ..errors import DependentRowsError, InputError, InputTypeError, ShapeError, SingularConfigurationError, SymkinError
-from .jacobian import ROW_NAMES, default_task
+from .jacobian import ROW_NAMES, default_task, jacobian
+from .jacobian_derivatives import hessian
+from ..model.store import store_of
 from ..core.results import MatrixResult
 from ..core.simplification import count_ops_cse, simplify_with
 from .statics import manipulability as _manipulability
@@ -164,6 +166,10 @@ def _compact_frame(chain, task):
 def inverse_jacobian(chain, frame: int | None = None, task=None) -> InverseJacobian:
     r"""The closed-form inverse of a square Jacobian, ``adj(J) / det(J)``, with its singular set.
 
+    Derived once per chain, ``frame`` and ``task`` (the chain's store keeps
+    it), and so is the ``ValueError`` where there is none (not square, not
+    compact), raised again at once on the next call.
+
     Parameters
     ----------
     chain : SerialChain
@@ -201,6 +207,12 @@ def inverse_jacobian(chain, frame: int | None = None, task=None) -> InverseJacob
     >>> print(Jinv.singular.conditions[-1])
     sin(theta_5) = 0  (theta_5 = 0, pi)
     """
+    key = ("inverse", frame, task if task is None or isinstance(task, str) else tuple(task))
+    return store_of(chain).get(key, lambda: _inverse(chain, frame, task), keep_errors=(ValueError,))
+
+
+def _inverse(chain, frame, task) -> InverseJacobian:
+    """``adj(J) / det(J)`` in the compact frame, turned into ``frame`` (uncached)."""
     if chain.dof > len(ROW_NAMES):   # known before deriving anything: at most six rows
         raise InputError(f"{chain.name}: {chain.dof} joints and at most {len(ROW_NAMES)} twist rows give a Jacobian "
                          "that is not square; for a redundant or deficient arm use chain.inverse_velocity() "
@@ -210,7 +222,7 @@ def inverse_jacobian(chain, frame: int | None = None, task=None) -> InverseJacob
         c = _compact_frame(chain, task)   # formed where compact, then turned into the asked frame
     else:
         c = chain.check_index(frame)     # formed directly in the asked frame
-    Jc = chain.jacobian(frame=c, task=task, form="closed")
+    Jc = jacobian(chain, frame=c, task=task)
     names = Jc.task if task is None else Jc.row_names
     A = Jc.rows_of(names)
     if A.rows != A.cols:
@@ -233,7 +245,7 @@ def inverse_jacobian(chain, frame: int | None = None, task=None) -> InverseJacob
                                    singular=Jc.singularities(task=names), chain=chain)
 
 
-def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping | None = None, inverse=None):
+def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping | None = None):
     r"""``q̇ = J^{-1} V`` for a desired twist ``V`` (symbols or numbers).
 
     Parameters
@@ -248,14 +260,9 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
         from a numeric solve. Each call substitutes the configuration (tens
         of milliseconds); for many configurations lambdify once:
         ``chain.inverse_jacobian().lambdify()``, :meth:`SerialChain.inverse_velocity`.
-    inverse : callable, optional
-        ``inverse(chain, frame, task)`` gives the closed-form inverse (or
-        raises ``ValueError`` where there is none); default
-        :func:`inverse_jacobian`, derived on every call.
-        :meth:`SerialChain.joint_rates` passes
-        :meth:`SerialChain.inverse_jacobian`, which derives it once per
-        chain (and remembers that there is none), so repeated calls at
-        configurations only evaluate it.
+        The inverse is :func:`inverse_jacobian`'s, derived on the first
+        call and kept in the chain's store (so is the fact that there is
+        none): repeated calls at configurations only evaluate it.
 
     Returns
     -------
@@ -280,7 +287,7 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
     symkin.SingularConfigurationError: the configuration is singular: sin(theta_2) = 0  (theta_2 = 0, pi) holds there, so J has no inverse; use InverseVelocity.dls (damped least squares) near it
     """
     try:
-        inv = (inverse_jacobian if inverse is None else inverse)(chain, frame, task)
+        inv = inverse_jacobian(chain, frame, task)
     except DependentRowsError:  # the task's rows are dependent everywhere: no solve of them means anything
         raise
     except ValueError:
@@ -297,7 +304,7 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
     # no closed form (not square, or not compact): a least-squares solve at the configuration, with the
     # Jacobian (its program form for a long chain) evaluated there by substitution: for one configuration
     # 10-40 times faster than compiling it (Panda 12 ms against 240 ms, a 9-axis program 2 ms against 90 ms)
-    J = chain.jacobian(frame=0 if frame is None else frame, task=task)
+    J = jacobian(chain, frame=0 if frame is None else frame, task=task, form="auto")
     vals = {k: sp.sympify(v) for k, v in _values(chain, at).items()}
     M = sp.ImmutableMatrix(J.subs(vals) if J.form == "program" else J.matrix.xreplace(vals))
     if M.free_symbols:
@@ -368,7 +375,7 @@ class InverseVelocity:
         plain = point is None and task is None
         form = "auto" if plain else "closed"
         self._args = dict(frame=frame, point=point, task=task, form=form)
-        J = chain.jacobian(**self._args)
+        J = jacobian(chain, **self._args)
         self._params = chain.parameters if params is None else params
         self.backend = backend
         self._J = J.lambdify(backend=backend, params=self._params)
@@ -460,7 +467,7 @@ class InverseVelocity:
         """
         q = self._q(q)
         if self._H is None:
-            self._H = self.chain.hessian(**self._args).lambdify(backend=self.backend, params=self._params)
+            self._H = hessian(self.chain, **self._args).lambdify(backend=self.backend, params=self._params)
         J, H = self.jacobian(q), self._H(q)
         if H.shape[-2:] != (self.rows, self.dof):       # a program Hessian has all six rows
             H = H.reshape(H.shape[:-3] + (self.dof, self.rows, self.dof))

@@ -65,6 +65,10 @@ from ..spatial.rotations import as_vector3
 from ..core.simplification import CHAIN, matmul, simplify_with
 from ..core.determinants import RANK_TOL, block_det, factor_pieces, generic_rank, maximal_minors, numeric_samples
 from ..core.singular_sets import SingularSet, factors_of, split_factors
+from ..model.chain_model import ChainModel
+from ..model.form import resolve_form
+from ..model.store import result_key, store_of
+from .velocities import link_velocities
 
 __all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity",
            "ROW_NAMES", "TASKS", "task_rows", "default_task", "task_determinant"]
@@ -536,12 +540,15 @@ def _coefficients(vec, rates):
 
 
 def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplify=CHAIN,
-             task=None) -> Jacobian:
+             task=None, form: str = "closed", progress=None):
     r"""Geometric Jacobian ``[V; ω] = J q̇`` of a point fixed in a link.
+
+    Derived once per chain and arguments (the chain's store keeps it) for
+    the chain's own simplifier.
 
     Parameters
     ----------
-    chain : SerialChain
+    chain : ChainModel
     frame : int
         Frame {j} in which V and ω are described (0, an intermediate frame
         such as the PUMA's frame 3, the tool frame).
@@ -557,10 +564,19 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
         Keep only these rows (a preset such as ``"position"`` or row names);
         default all six. The result's :attr:`Jacobian.task` is the default
         task of the rows kept (:func:`default_task`).
+    form : {"closed", "program", "auto"}
+        ``"closed"`` (the default here; ``chain.jacobian()`` passes
+        ``"auto"``): a :class:`Jacobian`; ``"program"``: a
+        :class:`symkin.Program` of named intermediates, the last frame's
+        origin with all six rows, built link by link
+        (:func:`symkin.kinematics.program_builders.jacobian_program`);
+        ``"auto"``: as :func:`symkin.model.form.resolve_form` decides.
+    progress : callable, optional
+        ``progress(i, n)`` while a program is built.
 
     Returns
     -------
-    Jacobian
+    Jacobian or Program
         6 × n (or the task's rows × n), rows ``[V; ω]``, one column per
         joint variable.
 
@@ -583,12 +599,32 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
     [ l_1*cos(theta_1) + l_2*cos(theta_1 + theta_2),  l_2*cos(theta_1 + theta_2)]])
     >>> robots.planar_2r().jacobian(task="position").shape
     (3, 2)
+    >>> jacobian(robots.planar_2r(), form="program").form
+    'program'
     """
+    plain = point is None and link is None and task is None
+    if resolve_form(chain, form, program_allowed=plain) == "program":
+        if not plain:
+            raise InputError("the program form is the Jacobian of the last frame's origin, all six rows: "
+                             "point, link and task need form='closed'")
+        from .program_builders import jacobian_program
+
+        k = chain.check_index(frame)
+        return store_of(chain).get(("jacobian", "program", k), lambda: jacobian_program(chain, k, progress))
+    if simplify != CHAIN and simplify is not chain.simplifier:
+        return _closed(chain, frame, point, link, simplify, task)
+    key = result_key("jacobian", frame, None if point is None else as_vector3(point, "point"), link,
+                     task if task is None or isinstance(task, str) else tuple(task))
+    return store_of(chain).get(key, lambda: _closed(chain, frame, point, link, CHAIN, task))
+
+
+def _closed(chain, frame, point, link, simplify, task) -> Jacobian:
+    """The closed-form Jacobian: the rates' coefficients in the propagated velocities (uncached)."""
     N = chain.n_frames if link is None else chain.check_index(link, "link")
     j = chain.check_index(frame)
     p = sp.ImmutableMatrix.zeros(3, 1) if point is None else as_vector3(point, "point")
     names = ROW_NAMES if task is None else task_rows(task)
-    vel = chain.link_velocities()[N]
+    vel = link_velocities(chain)[N]
     rates = chain.rates
     simp = partial(simplify_with, chain.simplifier if simplify == CHAIN else simplify)
     v = vel.v + vel.omega.cross(p) if point is not None else vel.v
@@ -707,7 +743,7 @@ def determinant(J, task=None, rows=None, gram: bool = False):
 def _as_jacobian(J) -> Jacobian:
     if isinstance(J, Jacobian):
         return J
-    if hasattr(J, "link_velocities") and hasattr(J, "coordinates"):  # a chain (no import of chain here)
+    if isinstance(J, ChainModel):
         return compact_jacobian(J)
     try:
         M = sp.ImmutableMatrix(J)
@@ -784,11 +820,11 @@ def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
     common = set(sets[0]).intersection(*sets[1:]) if sets else set()
     conds = tuple(sorted((sets[0][f] for f in common), key=lambda s: sp.default_sort_key(s.factor)))
     factors = {s.factor for c, _ in found for s in c}
-    kinds = None
-    if J.chain is not None:
-        kinds = {q: ("P" if J.chain.kinds[J.chain.joint_frame(q) - 1] == "P" else "R") for q in coords}
+    angles = None
+    if J.chain is not None:   # a coordinate is an angle unless it drives a joint that slides
+        angles = {q for q in coords if not J.chain.steps[J.chain.joint_frame(q) - 1].joint.translates}
     params = None if J.chain is None else J.chain.parameters
-    fams = redundant_families(A, coords, params, factors, kinds=kinds)
+    fams = redundant_families(A, coords, params, factors, angles=angles)
     fams = tuple(f for f in fams if not any(c.factor in common for c in f.conditions))
     det = _gram_redundant(d) if gram else d
     return SingularSet(conds + fams, task=names, method="minors", determinant=det, exact=False,
@@ -801,9 +837,9 @@ def _refuse_too_many_minors(chain, task, rows) -> None:
     The rows that are not identically zero come from the program form (built in a fraction of a second), so
     a 20-joint planar snake is refused at once instead of after its closed-form Jacobian.
     """
-    if not hasattr(chain, "link_velocities") or task is not None or rows is not None or chain.dof <= 6:
+    if not isinstance(chain, ChainModel) or task is not None or rows is not None or chain.dof <= 6:
         return
-    P = chain.jacobian(form="program")
+    P = jacobian(chain, form="program")
     nonzero = sum(1 for r in range(6) if any(e != 0 for e in P.outputs[r, :]))
     if nonzero < chain.dof and math.comb(chain.dof, nonzero) > MAX_MINORS:
         raise InputError(f"{chain.name}: the singular set of {nonzero} task rows of a {chain.dof}-joint chain "
@@ -834,7 +870,7 @@ def compact_jacobian(chain) -> Jacobian:
     candidates = sorted({min(max(j, 0), N) for j in (middle - 1, middle, middle + 1)})
     best = None
     for j in candidates:
-        J = chain.jacobian(frame=j, form="closed")
+        J = jacobian(chain, frame=j)
         ops = sp.count_ops(J.matrix)
         if best is None or ops < best[0]:
             best = (ops, J)

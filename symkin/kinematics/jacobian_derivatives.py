@@ -52,7 +52,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .jacobian import ROW_NAMES, task_rows
+from . import derivative_programs
+from ..errors import InputError
+from ..model.form import resolve_form
+from ..model.store import result_key, store_of
+from ..spatial.rotations import as_vector3
+from .jacobian import ROW_NAMES, jacobian, task_rows
 from ..core.results import ArrayResult, MatrixResult
 from ..core.simplification import simplify_with
 
@@ -158,17 +163,17 @@ class Hessian(ArrayResult):
 # The columns, their derivatives, another frame
 # ---------------------------------------------------------------------------
 
-def _kinds(chain):
-    """R or P per column, or None where the cross products do not apply: differentiate instead.
+def _cross_products_hold(chain) -> bool:
+    """Whether the cross-product structure holds: each coordinate drives one joint, ``θ = c q + o``.
 
-    That is when a mimic joint couples two joints to one coordinate, or a
-    joint's value is not affine in its coordinate (its column's factor
-    ``∂θ/∂q`` then depends on ``q`` too). For ``θ = c q + o`` the column is
-    ``c`` times the unit one and the cross products hold as they are.
+    Not when a mimic joint couples two joints to one coordinate (its
+    :attr:`~symkin.model.joints.Joint.driver` is another joint's variable),
+    or a joint's value is not affine in its coordinate (its column's factor
+    ``∂θ/∂q`` then depends on ``q`` too): those are differentiated instead.
+    For ``θ = c q + o`` the column is ``c`` times the unit one and the
+    cross products hold as they are.
     """
-    if any(l.kind == "mimic" or not l.joint.affine for l in chain.links):
-        return None
-    return [chain.links[chain.joint_frame(q) - 1].kind for q in chain.coordinates]
+    return all(s.joint.driver == s.joint.variable and s.joint.affine for s in chain.steps)
 
 
 def _zero():
@@ -176,25 +181,27 @@ def _zero():
 
 
 def _base(chain, k, point, link):
-    """``(J_k, kinds, Jv columns, axes)`` of the point's Jacobian described in {k} (closed form).
+    """``(J_k, Jv columns, w columns)`` of the point's Jacobian described in {k} (closed form).
 
-    The axes are those of every joint (from the last frame's Jacobian when
-    the point's link ends earlier: a joint beyond it still turns {k}).
+    ``w[i]`` is column i's angular part, the axis a rotary joint turns about
+    times its rate coefficient and zero for a prismatic one: the joint's own
+    ``S`` (motion subspace) seen in {k}, so no branch on the joint's type is
+    needed below. The axes are those of every joint (from the last frame's
+    Jacobian when the point's link ends earlier: a joint beyond it still
+    turns {k}). ``w`` is ``None`` where the cross products do not hold.
     """
-    Jk = chain.jacobian(frame=k, point=point, link=link, form="closed")
-    kinds = _kinds(chain)
+    Jk = jacobian(chain, frame=k, point=point, link=link)
     n = Jk.cols
     Jv = [sp.Matrix(Jk[:3, i]) for i in range(n)]
-    if kinds is None:
-        return Jk, kinds, Jv, None
-    full = Jk if Jk.link == chain.n_frames else chain.jacobian(frame=k, form="closed")
-    z = [sp.Matrix(full[3:, i]) if kinds[i] == "R" else sp.Matrix(full[:3, i]) for i in range(n)]
-    return Jk, kinds, Jv, z
+    if not _cross_products_hold(chain):
+        return Jk, Jv, None
+    full = Jk if Jk.link == chain.n_frames else jacobian(chain, frame=k)
+    return Jk, Jv, [sp.Matrix(full[3:, i]) for i in range(n)]
 
 
-def _moves(chain, k, kinds):
-    """Per column: does the joint turn frame {k} (a rotary joint at or before it)?"""
-    return [kinds[j] == "R" and 0 < chain.joint_frame(q) <= k for j, q in enumerate(chain.coordinates)]
+def _turns(chain, k, w):
+    """Per column: does the joint turn frame {k} (a joint with an angular part, at or before it)?"""
+    return [not w[j].is_zero_matrix and 0 < chain.joint_frame(q) <= k for j, q in enumerate(chain.coordinates)]
 
 
 def _active(chain, Jk):
@@ -208,17 +215,19 @@ def _correct(M, Jk, w):
     return sp.Matrix.vstack(M[:3, :] - Om * Jk[:3, :], M[3:, :] - Om * Jk[3:, :])
 
 
-def _hessian_k(chain, k, Jk, kinds, Jv, z):
+def _hessian_k(chain, k, Jk, Jv, w):
     """``[∂({}^{k}J)/∂q_j for j]`` (6 × n each), from cross products of the columns of ``{}^{k}J``.
 
-    Cross products turn with the axes, so the structure of the module
-    docstring holds in any frame's components; a joint that turns {k}
-    itself adds ``-diag([z_j], [z_j]) {}^{k}J``.
+    With ``J_i = [J_{v,i}; w_i]`` (``w_i = 0`` for a prismatic joint):
+    ``∂J_i/∂q_j = [w_j × J_{v,i}; w_j × w_i]`` for ``j ≤ i`` and
+    ``[w_i × J_{v,j}; 0]`` for ``j > i``. Cross products turn with the
+    axes, so this holds in any frame's components; a joint that turns {k}
+    itself adds ``-diag([w_j], [w_j]) {}^{k}J``.
     """
     n = Jk.cols
-    if kinds is None:  # mimic joints: one coordinate turns two axes, differentiate the closed form
+    if w is None:  # mimic joints: one coordinate turns two axes, differentiate the closed form
         return [Jk.matrix.diff(q) for q in chain.coordinates]
-    moves = _moves(chain, k, kinds)
+    turns = _turns(chain, k, w)
     active = _active(chain, Jk)
     H = []
     for j in range(n):
@@ -227,30 +236,29 @@ def _hessian_k(chain, k, Jk, kinds, Jv, z):
             dv = dw = _zero()
             if not active[i]:  # a joint beyond the point's link: its column is zero, and so its derivatives
                 pass
-            elif kinds[i] == "R":
-                if j <= i and kinds[j] == "R":
-                    dv, dw = z[j].cross(Jv[i]), z[j].cross(z[i])
-                elif j > i:
-                    dv = z[i].cross(Jv[j])
-            elif j < i and kinds[j] == "R":
-                dv = z[j].cross(z[i])
+            elif j <= i:
+                if not w[j].is_zero_matrix:
+                    dv, dw = w[j].cross(Jv[i]), w[j].cross(w[i])
+            elif not w[i].is_zero_matrix:
+                dv = w[i].cross(Jv[j])
             cols.append(sp.Matrix.vstack(dv, dw))
         Hj = sp.Matrix.hstack(*cols)
-        H.append(_correct(Hj, Jk.matrix, z[j]) if moves[j] else Hj)
+        H.append(_correct(Hj, Jk.matrix, w[j]) if turns[j] else Hj)
     return H
 
 
-def _jdot_k(chain, k, Jk, kinds, Jv, z):
-    """``{}^{k}J̇``: ``J̇_i = [W_i × J_{v,i} + z_i × S_i; W_i × z_i]`` (rotary), ``[W_i × z_i; 0]`` (prismatic),
-    in {k}'s components, less ``diag([ω_k], [ω_k]) {}^{k}J`` for the turning of {k} itself."""
+def _jdot_k(chain, k, Jk, Jv, w):
+    """``{}^{k}J̇``: ``J̇_i = [W_i × J_{v,i} + w_i × S_i; W_i × w_i]`` in {k}'s components (``W_i``: the
+    angular velocity up to joint i, ``S_i`` the velocity the joints after it give the point), less
+    ``diag([ω_k], [ω_k]) {}^{k}J`` for the turning of {k} itself."""
     n = Jk.cols
     qd = [q.rate for q in chain.coordinates]
-    if kinds is None:
+    if w is None:
         return sp.Matrix(Jk.matrix.applyfunc(lambda e: sum(e.diff(q) * r for q, r in zip(chain.coordinates, qd))))
     W, Ws = _zero(), []
     for i in range(n):
-        if kinds[i] == "R":
-            W = W + z[i] * qd[i]
+        if not w[i].is_zero_matrix:
+            W = W + w[i] * qd[i]
         Ws.append(W)
     S, Ss = _zero(), [None] * n  # (W sums the axes of every joint before i: all at or before the point's link)
     for i in range(n - 1, -1, -1):
@@ -261,14 +269,14 @@ def _jdot_k(chain, k, Jk, kinds, Jv, z):
     for i in range(n):
         if not active[i]:
             cols.append(sp.zeros(6, 1))
-        elif kinds[i] == "R":
-            cols.append(sp.Matrix.vstack(Ws[i].cross(Jv[i]) + z[i].cross(Ss[i]), Ws[i].cross(z[i])))
+        elif not w[i].is_zero_matrix:
+            cols.append(sp.Matrix.vstack(Ws[i].cross(Jv[i]) + w[i].cross(Ss[i]), Ws[i].cross(w[i])))
         else:
-            cols.append(sp.Matrix.vstack(Ws[i].cross(z[i]), _zero()))
+            cols.append(sp.Matrix.vstack(Ws[i].cross(Jv[i]), _zero()))
     M = sp.Matrix.hstack(*cols) if cols else sp.zeros(6, 0)
-    moves = _moves(chain, k, kinds)
-    if any(moves):
-        omega = sum((z[j] * qd[j] for j in range(n) if moves[j]), _zero())
+    turns = _turns(chain, k, w)
+    if any(turns):
+        omega = sum((w[j] * qd[j] for j in range(n) if turns[j]), _zero())
         M = _correct(M, Jk.matrix, omega)
     return M
 
@@ -281,6 +289,26 @@ def _rows(names, M):
     return M.extract([ROW_NAMES.index(r) for r in names], list(range(M.cols)))
 
 
+def _derived(what, closed, chain, frame, point, link, task, form, progress):
+    """One derivative of the Jacobian in the form asked, from the chain's store (made once).
+
+    ``form`` as for :func:`symkin.kinematics.jacobian.jacobian`: the program
+    form is the last frame's origin, all six rows
+    (:mod:`symkin.kinematics.derivative_programs`).
+    """
+    plain = point is None and link is None and task is None
+    if resolve_form(chain, form, program_allowed=plain) == "program":
+        if not plain:
+            raise InputError("the program form is for the last frame's origin, all six rows: "
+                             "point, link and task need form='closed'")
+        make = getattr(derivative_programs, f"{what}_program")
+        k = chain.check_index(frame)
+        return store_of(chain).get((what, "program", k), lambda: make(chain, k, progress))
+    key = result_key(what, frame, None if point is None else as_vector3(point, "point"), link,
+                     task if task is None or isinstance(task, str) else tuple(task))
+    return store_of(chain).get(key, lambda: closed(chain, frame, point, link, task))
+
+
 def _prepare(chain, frame, point, link, task):
     k = chain.check_index(frame)
     N = chain.n_frames if link is None else chain.check_index(link, "link")
@@ -288,7 +316,8 @@ def _prepare(chain, frame, point, link, task):
     return k, N, names
 
 
-def hessian(chain, frame: int = 0, point=None, link: int | None = None, task=None) -> Hessian:
+def hessian(chain, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "closed",
+            progress=None) -> Hessian:
     r"""The kinematic Hessian ``∂J/∂q`` of :func:`symkin.kinematics.jacobian.jacobian` (same arguments).
 
     Returns
@@ -312,17 +341,22 @@ def hessian(chain, frame: int = 0, point=None, link: int | None = None, task=Non
     >>> sp.simplify(H[1, 0, 2] - J[0, 2].diff(q[1]))   # one entry against brute force
     0
     """
+    return _derived("hessian", _hessian_closed, chain, frame, point, link, task, form, progress)
+
+
+def _hessian_closed(chain, frame, point, link, task) -> Hessian:
     k, N, names = _prepare(chain, frame, point, link, task)
-    J0, kinds, Jv, z = _base(chain, k, point, link)
+    J0, Jv, w = _base(chain, k, point, link)
     out = [simplify_with(chain.simplifier, sp.ImmutableMatrix(_rows(names, Hj)), None)
-           for Hj in _hessian_k(chain, k, J0, kinds, Jv, z)]
+           for Hj in _hessian_k(chain, k, J0, Jv, w)]
     arr = sp.ImmutableDenseNDimArray([M.tolist() for M in out], (len(out), len(names), J0.cols)) if out \
         else sp.ImmutableDenseNDimArray([], (0, len(names), 0))
     return Hessian._result(arr, coordinates=chain.coordinates, frame=k, link=N, point=J0.point, chain=chain,
                            row_names=names)
 
 
-def jacobian_dot(chain, frame: int = 0, point=None, link: int | None = None, task=None) -> JacobianDot:
+def jacobian_dot(chain, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "closed",
+                 progress=None) -> JacobianDot:
     r"""``J̇``: the time derivative of :func:`symkin.kinematics.jacobian.jacobian` (same arguments and rows).
 
     Built from the Jacobian's columns (``O(n)`` cross products, see the
@@ -345,15 +379,20 @@ def jacobian_dot(chain, frame: int = 0, point=None, link: int | None = None, tas
     >>> jacobian_dot(robots.planar_2r(), task="planar")[2, :]    # ω_z = θ̇_1 + θ̇_2 has constant coefficients
     Matrix([[0, 0]])
     """
+    return _derived("jacobian_dot", _jdot_closed, chain, frame, point, link, task, form, progress)
+
+
+def _jdot_closed(chain, frame, point, link, task) -> JacobianDot:
     k, N, names = _prepare(chain, frame, point, link, task)
-    J0, kinds, Jv, z = _base(chain, k, point, link)
-    M = _jdot_k(chain, k, J0, kinds, Jv, z)
+    J0, Jv, w = _base(chain, k, point, link)
+    M = _jdot_k(chain, k, J0, Jv, w)
     M = simplify_with(chain.simplifier, sp.ImmutableMatrix(_rows(names, sp.Matrix(M))), "terms")
     return JacobianDot._result(M, coordinates=chain.coordinates, frame=k, link=N, point=J0.point, chain=chain,
                                row_names=names)
 
 
-def jacobian_dot_rates(chain, frame: int = 0, point=None, link: int | None = None, task=None) -> JacobianDotRates:
+def jacobian_dot_rates(chain, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "closed",
+                       progress=None) -> JacobianDotRates:
     r"""``J̇ q̇``: the acceleration of the point with ``q̈ = 0`` (the velocity-product term).
 
     ``[V̇; ω̇] = J q̈ + J̇ q̇`` in {0} (tested against the outward acceleration
@@ -374,8 +413,12 @@ def jacobian_dot_rates(chain, frame: int = 0, point=None, link: int | None = Non
     >>> jacobian_dot_rates(robots.planar_2r(), task="planar")[2]
     0
     """
+    return _derived("jacobian_dot_rates", _jdot_rates_closed, chain, frame, point, link, task, form, progress)
+
+
+def _jdot_rates_closed(chain, frame, point, link, task) -> JacobianDotRates:
     k, N, names = _prepare(chain, frame, point, link, task)
-    Jd = chain.jacobian_dot(frame, point, link, form="closed")
+    Jd = jacobian_dot(chain, frame, point, link)
     M0 = Jd.matrix * sp.Matrix([q.rate for q in chain.coordinates])
     p = Jd.point
     M = simplify_with(chain.simplifier, sp.ImmutableMatrix(_rows(names, sp.Matrix(M0))), "terms")

@@ -50,7 +50,7 @@ def fk_program(chain, frame: int = 0, progress: Callable | None = None) -> Progr
     True
     """
     w = Walk(chain, progress)
-    N = len(chain.links)
+    N = len(chain.steps)
     R, p = w.rotation(N), w.point(N)
     if frame:
         j = chain.check_index(frame)
@@ -219,12 +219,12 @@ def velocities_program(chain, progress: Callable | None = None, max_ops: int | N
     ----------
     Ghosal, lecture 19, eqs. 13-16.
     """
-    b = Builder(set().union(*[l.transform().free_symbols for l in chain.links], chain.rates)
-                 if chain.links else set())
+    b = Builder(set().union(*[l.transform().free_symbols for l in chain.steps], chain.rates)
+                 if chain.steps else set())
     trig = {}
     w, v = sp.zeros(3, 1), sp.zeros(3, 1)
     cols = []
-    n = len(chain.links)
+    n = len(chain.steps)
 
     def step(R, t, w, v):  # a rigid step: V' = R^T (V + ω × t), ω' = R^T ω
         R, t = R.applyfunc(lambda e: trig_names(b, fold(e), trig)), t.applyfunc(fold)
@@ -232,7 +232,7 @@ def velocities_program(chain, progress: Callable | None = None, max_ops: int | N
             v = v + w.cross(t)
         return (R.T * w).applyfunc(sp.expand), (R.T * v).applyfunc(sp.expand)
 
-    for i, link in enumerate(chain.links, start=1):
+    for i, link in enumerate(chain.steps, start=1):
         if progress is not None:
             progress(i - 1, n)
         w, v = step(link.pre[:3, :3], link.pre[:3, 3], w, v)

@@ -89,7 +89,7 @@ def _index(c):
 class _Axis(NamedTuple):
     """One moving joint met by the walk (mimic joints included: one axis each)."""
 
-    kind: str          # "R" or "P"
+    rotates: bool      # turns about z (else slides along it)
     driver: Coordinate  # the coordinate whose rate moves it
     coefficient: sp.Expr  # ∂value/∂driver (the joint hook): its rate is coefficient · driver rate
     z: sp.Matrix       # the axis in {0}, named
@@ -142,7 +142,7 @@ class Walk:
 
     def __init__(self, chain, progress=None, max_ops=None):
         self.chain = chain
-        self.b = Builder(set().union(*[l.transform().free_symbols for l in chain.links]) if chain.links else set())
+        self.b = Builder(set().union(*[l.transform().free_symbols for l in chain.steps]) if chain.steps else set())
         self.trig = {}
         self.trig_symbols = set()
         self.groups = []  # closed groups: (B, u at the end)
@@ -152,8 +152,8 @@ class Walk:
         self.states = [self._state()]
         self.axes = []  # one _Axis per moving joint, in chain order
         self._frames, self._deltas, self._starts = {}, {}, {0: sp.zeros(3, 1)}
-        n = len(chain.links)
-        for i, link in enumerate(chain.links, start=1):
+        n = len(chain.steps)
+        for i, link in enumerate(chain.steps, start=1):
             if progress is not None:
                 progress(i - 1, n)
             self._link(i, link)
@@ -211,7 +211,7 @@ class Walk:
 
     def _link(self, i, link):
         joint = link.joint
-        if joint.moves == "R":
+        if joint.rotates:
             axis = sp.Matrix(joint.axis)
             C1, e, phi, C2 = self.pending
             after = (C2 * link.pre[:3, :3].applyfunc(fold) * axis).applyfunc(sp.expand)
@@ -227,16 +227,16 @@ class Walk:
             zb = (C1 * self.pending[3] * axis).applyfunc(sp.expand)  # the axis in B's axes
             z = (self.B * zb).applyfunc(sp.expand)
             z = sp.Matrix([self.b.name(z[k], f"z_{i}_{'xyz'[k]}") for k in range(3)])
-            self.axes.append(_Axis("R", joint.driver, joint.coefficient, z, (len(self.groups), self.u, zb), i))
+            self.axes.append(_Axis(True, joint.driver, joint.coefficient, z, (len(self.groups), self.u, zb), i))
             self._constant(link.post)
             return
         self._constant(link.pre)
-        if joint.moves == "P":
+        if joint.translates:
             Me = self._M() * sp.Matrix(joint.axis)
             z = (self.B * Me).applyfunc(sp.expand)
             z = sp.Matrix([self.b.name(z[k], f"z_{i}_{'xyz'[k]}") for k in range(3)])
             self.u = (self.u + Me * joint.value).applyfunc(sp.expand)
-            self.axes.append(_Axis("P", joint.driver, joint.coefficient, z, None, i))
+            self.axes.append(_Axis(False, joint.driver, joint.coefficient, z, None, i))
         self._constant(link.post)
 
     # -- points and frames on demand ---------------------------------------
@@ -253,7 +253,7 @@ class Walk:
 
     def tip(self, j=None):
         """``(g, u)`` of frame ``j``'s origin (default: the last frame)."""
-        g, B, pending, u = self.states[len(self.chain.links) if j is None else j]
+        g, B, pending, u = self.states[len(self.chain.steps) if j is None else j]
         return g, u
 
     def point(self, j):
@@ -301,7 +301,7 @@ def columns(chain, progress=None, max_ops=None):
     rho = sp.zeros(3, 1)
     for c in range(len(w.axes) - 1, -1, -1):
         ax = w.axes[c]
-        if ax.kind != "R":
+        if not ax.rotates:
             cols[c] = list(ax.z) + [0, 0, 0]
             continue
         g, u, zb = ax.where

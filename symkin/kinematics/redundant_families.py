@@ -90,7 +90,7 @@ def _proved(A, rep) -> bool:
     return True
 
 
-def _candidates(coords, kinds, minor_factors):
+def _candidates(coords, angles, minor_factors):
     """Candidate values per joint: roots of one-variable factors, then axis-aligning values."""
     roots = {q: [] for q in coords}
     sources = {}
@@ -100,19 +100,19 @@ def _candidates(coords, kinds, minor_factors):
             continue
         (q,) = syms
         try:
-            vals = sp.solveset(f, q, sp.Interval.Lopen(-sp.pi, sp.pi) if kinds[q] == "R" else sp.S.Reals)
+            vals = sp.solveset(f, q, sp.Interval.Lopen(-sp.pi, sp.pi) if q in angles else sp.S.Reals)
         except (NotImplementedError, ValueError):
             continue
         if isinstance(vals, sp.FiniteSet) and 0 < len(vals) <= 4:
             sources.setdefault(q, []).append(Singularity(f, 1, (q,), vals))
             roots[q] += [v for v in vals if v not in roots[q]]
     for q in coords:
-        if kinds[q] == "R":
+        if q in angles:
             for f in (sp.sin(q), sp.cos(q)):
                 if not any(s.factor == f for s in sources.get(q, [])):
                     vals = sp.solveset(f, q, sp.Interval.Lopen(-sp.pi, sp.pi))
                     sources.setdefault(q, []).append(Singularity(f, 1, (q,), vals))
-        extra = _ANGLES if kinds[q] == "R" else (sp.S.Zero,)
+        extra = _ANGLES if q in angles else (sp.S.Zero,)
         roots[q] += [v for v in extra if v not in roots[q]]
     return roots, sources
 
@@ -151,7 +151,7 @@ def _merge(found, sources):
 
 
 def redundant_families(A, coords, params=None, minor_factors=(), depth: int = 3, samples: int = 6,
-                       kinds=None) -> tuple:
+                       angles=None) -> tuple:
     """Minimal closed-form families on which a redundant ``A`` loses rank.
 
     Parameters
@@ -169,8 +169,9 @@ def redundant_families(A, coords, params=None, minor_factors=(), depth: int = 3,
         Largest number of joint values in a conjunction.
     samples : int
         Random configurations per numeric screening.
-    kinds : mapping Symbol -> "R" or "P", optional
-        Joint kinds (default: every joint revolute).
+    angles : set of Symbol, optional
+        The coordinates that are angles (of joints that turn: their values
+        are taken in (-π, π]); default all of them.
 
     Returns
     -------
@@ -179,9 +180,9 @@ def redundant_families(A, coords, params=None, minor_factors=(), depth: int = 3,
     """
     A = sp.ImmutableMatrix(A)
     coords = tuple(coords)
-    kinds = {q: "R" for q in coords} if kinds is None else dict(kinds)
+    angles = set(coords) if angles is None else set(angles)
     evaluate = _numeric_matrix(A, coords, params)
-    roots, sources = _candidates(coords, kinds, minor_factors)
+    roots, sources = _candidates(coords, angles, minor_factors)
     rng = np.random.default_rng(7)
     atoms = [(q, v) for q in coords for v in roots[q]]
     found: list[dict] = []

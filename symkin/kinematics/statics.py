@@ -129,6 +129,7 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
     >>> (tj - tp).applyfunc(sp.simplify) == sp.zeros(3, 1)
     True
     """
+    from .jacobian import jacobian
     from .program_builders import statics_program, wrench_symbols
     from ..model.form import resolve_form
 
@@ -142,7 +143,7 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
     if program:
         return statics_program(chain, f, n, j)
     if method == "jacobian":
-        J = chain.jacobian(frame=j, form="closed").matrix
+        J = jacobian(chain, frame=j).matrix
         tau = J.T * sp.Matrix.vstack(f, n)
     elif method == "propagation":
         tau = _inward(chain, f, n, j)
@@ -160,15 +161,14 @@ def _inward(chain, f, n, j):
         R = sp.Matrix(chain.rotation(N, j)).T  # {}^N_jR
         f, n = R * f, R * n
     taus = {q: sp.S.Zero for q in chain.coordinates}
-    for link in reversed(chain.links):
+    for link in reversed(chain.steps):
         RB, pB = link.post[:3, :3], link.post[:3, 3]
         # wrench at the moving joint frame (before the constant B)
         f1 = RB * f
         n1 = RB * n + pB.cross(f1)
         joint = link.joint
         if joint.moves is not None:  # θ = c q + o (mimic joints too): its effort counts c times on q (virtual work)
-            effort = (joint.axis.T * (n1 if joint.moves == "R" else f1))[0]
-            taus[joint.driver] += joint.coefficient * effort
+            taus[joint.driver] += joint.coefficient * joint.effort(f1, n1)   # Sᵀ [f; n]
         RA, pA = link.pre[:3, :3], link.pre[:3, 3]
         M = link.joint.motion()
         R = RA * M[:3, :3]

@@ -39,6 +39,8 @@ from ..core.results import FrameVector
 from ..core.simplification import CHAIN, matmul, simplify_with
 from ..core.simplification import simplify as _simplify
 from ..errors import InputError
+from ..model.form import resolve_form
+from ..model.store import store_of
 
 __all__ = ["FrameVelocity", "FrameSequence", "LinkVelocities", "link_velocities"]
 
@@ -206,12 +208,15 @@ MAX_OPS = 20_000
 
 
 def link_velocities(chain, simplify: Callable | str | None = CHAIN, progress: Callable | None = None,
-                    max_ops: int | None = MAX_OPS) -> LinkVelocities:
+                    max_ops: int | None = MAX_OPS, form: str = "closed"):
     """Outward propagation of ``{}^iω_i`` and ``{}^iV_i`` for frames 0 … N.
+
+    The result for the chain's own simplifier is kept in the chain's store
+    (:func:`symkin.model.store.store_of`) and derived once.
 
     Parameters
     ----------
-    chain : SerialChain
+    chain : ChainModel
     simplify : callable, None or "chain"
         Applied to each 3-vector as it is built (through
         :func:`symkin.core.simplification.simplify_with`); the default ``"chain"``
@@ -228,10 +233,17 @@ def link_velocities(chain, simplify: Callable | str | None = CHAIN, progress: Ca
         closed forms too large to be useful; their program forms
         (``chain.link_velocities(form="program")``,
         ``chain.jacobian(form="program")``) stay linear. ``None``: no limit.
+    form : {"closed", "program", "auto"}
+        ``"closed"`` (the default): simplified closed forms, one
+        :class:`FrameVelocity` per frame; ``"program"``: every link's
+        ``[V; ω]`` as the columns of a :class:`symkin.Program` of named
+        intermediates (linear in the number of axes;
+        :func:`symkin.kinematics.program_builders.velocities_program`);
+        ``"auto"``: as :func:`symkin.model.form.resolve_form` decides.
 
     Returns
     -------
-    LinkVelocities
+    LinkVelocities or Program
         Entry i holds frame i's velocities described in frame i.
 
     Raises
@@ -249,12 +261,26 @@ def link_velocities(chain, simplify: Callable | str | None = CHAIN, progress: Ca
     >>> from symkin.kinematics.velocities import link_velocities
     >>> link_velocities(planar_3r())[3].omega.T
     Matrix([[0, 0, theta_1_dot + theta_2_dot + theta_3_dot]])
+    >>> link_velocities(planar_3r(), form="program").shape   # [V; ω] of frames 1 … 4
+    (6, 4)
     """
+    if resolve_form(chain, form) == "program":
+        from .program_builders import velocities_program
+
+        return store_of(chain).get(("velocities", "program"), lambda: velocities_program(chain, progress))
+    own = simplify == CHAIN or simplify is chain.simplifier
+    if own and max_ops == MAX_OPS:
+        return store_of(chain).get(("velocities",), lambda: _outward(chain, chain.simplifier, progress, max_ops))
+    return _outward(chain, simplify, progress, max_ops)
+
+
+def _outward(chain, simplify, progress, max_ops) -> LinkVelocities:
+    """The outward recursion itself (eqs. 13-16), uncached."""
     simp = partial(simplify_with, chain.simplifier if simplify == CHAIN else simplify)
     zero = sp.ImmutableMatrix.zeros(3, 1)
     w, v = zero, zero
     entries = [FrameVelocity(0, zero, zero, 0, chain)]
-    for i, link in enumerate(chain.links, start=1):
+    for i, link in enumerate(chain.steps, start=1):
         RA, pA = link.pre[:3, :3], link.pre[:3, 3]
         M = link.joint.motion()
         RM, pM = M[:3, :3], M[:3, 3]

@@ -16,7 +16,7 @@ import sympy as sp
 
 from ..core.coordinates import Coordinate
 from ..errors import DHError
-from .joints import Fixed, Link, Prismatic, Revolute, transform
+from .joints import Fixed, Prismatic, Revolute, Step, transform
 from ..spatial.rotations import rot_x, rot_z
 
 __all__ = ["DH_KEYS", "dh_link"]
@@ -153,4 +153,4 @@ def dh_link(row, i: int, convention: str) -> Link:
     name = row.get("name")
     if name is not None and not isinstance(name, str):
         raise DHError(f"row {i}: name must be a string, got {name!r}")
-    return Link(joint, pre, post, name, (convention, alpha, a, d, theta))
+    return Step(joint, pre, post, name, (convention, alpha, a, d, theta))

@@ -29,9 +29,9 @@ TILT_JOINTS = 2
 
 def tilts(chain) -> int:
     """Constant rotations before the last moving joint that are not axis permutations (an entry not 0 or ±1)."""
-    moving = [i for i, l in enumerate(chain.links) if l.kind != "fixed"]
+    moving = [i for i, s in enumerate(chain.steps) if s.joint.moves is not None]
     return sum(any(e not in (0, 1, -1) for e in M[:3, :3])
-               for link in (chain.links[:moving[-1] + 1] if moving else ()) for M in (link.pre, link.post))
+               for link in (chain.steps[:moving[-1] + 1] if moving else ()) for M in (link.pre, link.post))
 
 
 def prefers_program(chain) -> bool:
@@ -79,10 +79,10 @@ def prefers_program(chain) -> bool:
     """
     if chain.dof + TILT_JOINTS * tilts(chain) >= PROGRAM_DOF:
         return True
-    moving = [i for i, l in enumerate(chain.links) if l.joint.moves is not None]
-    for link in chain.links[:moving[-1] + 1] if moving else ():  # a tool frame's tilt at the end is harmless
+    moving = [i for i, l in enumerate(chain.steps) if l.joint.moves is not None]
+    for link in chain.steps[:moving[-1] + 1] if moving else ():  # a tool frame's tilt at the end is harmless
         parts = list(link.pre[:3, :3]) + list(link.post[:3, :3])
-        angle = link.joint.value if link.joint.moves == "R" else None
+        angle = link.joint.value if link.joint.rotates else None
         if angle is not None:
             parts += [sp.cos(angle), sp.sin(angle)]
         if any(constant_trig(e) or any(f not in (0, 1, -1) for f in sp.sympify(e).atoms(sp.Float))

@@ -26,6 +26,7 @@ Matrix([[0, 0, d_dot]])
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import ClassVar
 
@@ -36,7 +37,7 @@ from ..errors import DHError
 from ..spatial.rotations import as_vector3, rot
 from ..core.simplification import matmul
 
-__all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Mimic", "Link", "transform", "rotation_part", "translation_part"]
+__all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Mimic", "Step", "Link", "transform", "rotation_part", "translation_part"]
 
 _Z = sp.ImmutableMatrix([0, 0, 1])
 
@@ -69,27 +70,83 @@ def translation_part(T):
 
 
 # ---------------------------------------------------------------------------
-# Joint kinds: small types with three hooks (motion, rates, variable)
+# Joint types: each a type with its hooks, never a string compared elsewhere
 # ---------------------------------------------------------------------------
 
 @dataclass(frozen=True)
-class Joint:
-    """Base class of joint kinds. Subclasses define the three hooks."""
+class Joint(ABC):
+    """Base class of joint types (as ``sympy.physics.mechanics.Joint``): a type with its hooks.
 
+    A new joint type subclasses this and defines :meth:`motion` and
+    :meth:`rates`; what the recursions, Jacobians, statics and (next)
+    dynamics need from a joint they ask through these hooks -- its
+    :meth:`motion_subspace` ``S`` (τ = Sᵀ f), whether it :attr:`rotates`
+    or :attr:`translates`, its :attr:`value`, :attr:`driver` and
+    :attr:`coefficient` -- never by its name.
+
+    Examples
+    --------
+    >>> from symkin import coordinates
+    >>> from symkin.model.joints import Prismatic, Revolute
+    >>> q, d = coordinates("q d")
+    >>> Revolute(q).motion_subspace().T, Prismatic(d).motion_subspace().T
+    (Matrix([[0, 0, 0, 0, 0, 1]]), Matrix([[0, 0, 1, 0, 0, 0]]))
+    >>> Revolute(q).kind, Revolute(q).rotates, Prismatic(d).translates
+    ('R', True, True)
+
+    References
+    ----------
+    Ghosal, lecture 19, eqs. 13–16 (R and P joints) and eq. 20 (τ = Jᵀ F).
+    """
+
+    #: Short name of the type in tables and reprs: ``"R"``, ``"P"``, ``"fixed"``, ``"mimic"``.
+    kind: ClassVar[str] = "joint"
+
+    @abstractmethod
     def motion(self) -> sp.ImmutableMatrix:
         """The 4×4 joint motion ``M`` in the joint frame."""
-        raise NotImplementedError
 
+    @abstractmethod
     def rates(self) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
         """Relative ``(ω, v)`` of the joint, described in the moving frame."""
-        raise NotImplementedError
+
+    @property
+    def rotates(self) -> bool:
+        """Whether the joint turns (its value is an angle about :attr:`axis`)."""
+        return self.moves == "R"
+
+    @property
+    def translates(self) -> bool:
+        """Whether the joint slides (its value is a displacement along :attr:`axis`)."""
+        return self.moves == "P"
+
+    def motion_subspace(self) -> sp.ImmutableMatrix:
+        """``S``: the joint's twist ``[v; ω]`` at unit rate of its :attr:`value`, in the moving frame (6 × 1).
+
+        ``[0; axis]`` for a joint that turns, ``[axis; 0]`` for one that
+        slides, zero for a fixed one: the relative twist is ``S θ̇`` and the
+        effort a wrench ``f`` needs at the joint is ``Sᵀ f``.
+        """
+        zero = sp.ImmutableMatrix.zeros(3, 1)
+        if self.rotates:
+            return sp.ImmutableMatrix.vstack(zero, self.axis)
+        if self.translates:
+            return sp.ImmutableMatrix.vstack(self.axis, zero)
+        return sp.ImmutableMatrix.zeros(6, 1)
+
+    def effort(self, force, moment):
+        """The joint's share ``Sᵀ [f; n]`` of a wrench (force and moment in the joint's frame): ``nᵀ axis``
+        for a joint that turns, ``fᵀ axis`` for one that slides, 0 for a fixed one."""
+        S = self.motion_subspace()
+        return (S[:3, :].T * sp.Matrix(force) + S[3:, :].T * sp.Matrix(moment))[0]
 
     @property
     def variable(self) -> Coordinate | None:
         """The joint variable, or ``None`` for a fixed joint."""
         return None
 
-    #: ``"R"`` (turns about :attr:`axis`), ``"P"`` (slides along it) or ``None`` (no motion).
+    #: The motion the type gives: ``"R"`` (turns about :attr:`axis`), ``"P"`` (slides along it) or ``None``.
+    #: Read it through :attr:`rotates` and :attr:`translates`.
     moves: ClassVar[str | None] = None
 
     @property
@@ -166,6 +223,7 @@ class Revolute(Joint):
     angle: sp.Expr
     axis: sp.ImmutableMatrix = field(default=_Z)
     moves = "R"
+    kind = "R"
 
     def __post_init__(self):
         object.__setattr__(self, "angle", sp.sympify(self.angle))
@@ -198,6 +256,7 @@ class Prismatic(Joint):
     displacement: sp.Expr
     axis: sp.ImmutableMatrix = field(default=_Z)
     moves = "P"
+    kind = "P"
 
     def __post_init__(self):
         object.__setattr__(self, "displacement", sp.sympify(self.displacement))
@@ -226,6 +285,8 @@ class Prismatic(Joint):
 @dataclass(frozen=True)
 class Fixed(Joint):
     """No motion: the frame is rigidly attached to the previous one."""
+
+    kind = "fixed"
 
     def motion(self):
         return sp.ImmutableMatrix.eye(4)
@@ -256,6 +317,7 @@ class Mimic(Joint):
     """
 
     driven: Joint
+    kind = "mimic"
 
     def __post_init__(self):
         if type(self.driven) not in (Revolute, Prismatic):
@@ -291,8 +353,20 @@ class Mimic(Joint):
 
 
 @dataclass(frozen=True)
-class Link:
-    """One step ``{}^{i-1}_iT = pre · joint.motion() · post`` of a chain."""
+class Step:
+    """One step ``{}^{i-1}_iT = pre · joint.motion() · post`` of a chain: frame {i-1} to frame {i}.
+
+    (symkin 0.1 called it ``Link``; that name is left for the rigid body
+    attached to frame {i}, and stays importable as an alias.)
+
+    Examples
+    --------
+    >>> from symkin import coordinates
+    >>> from symkin.model.joints import Revolute, Step
+    >>> q, = coordinates("q")
+    >>> Step(Revolute(q), name="elbow").kind
+    'R'
+    """
 
     joint: Joint
     pre: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix.eye(4))
@@ -302,8 +376,12 @@ class Link:
 
     @property
     def kind(self) -> str:
-        """``"R"``, ``"P"``, ``"fixed"`` or ``"mimic"``."""
-        return {Revolute: "R", Prismatic: "P", Fixed: "fixed", Mimic: "mimic"}.get(type(self.joint), type(self.joint).__name__)
+        """The joint type's :attr:`Joint.kind`: ``"R"``, ``"P"``, ``"fixed"`` or ``"mimic"``."""
+        return self.joint.kind
 
     def transform(self) -> sp.ImmutableMatrix:
         return matmul(matmul(self.pre, self.joint.motion()), self.post)
+
+
+#: symkin 0.1's name of :class:`Step`.
+Link = Step

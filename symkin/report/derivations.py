@@ -44,7 +44,7 @@ def dh_table_latex(chain) -> str:
     $i$ & $\alpha_{i-1}$ & $a_{i-1}$ & $d_i$ & $\theta_i$ & joint \\ \hline
     """
     p = LectureLatexPrinter(compact=False)
-    conv = chain.links[0].dh[0] if chain.links and chain.links[0].dh else None
+    conv = chain.steps[0].dh[0] if chain.steps and chain.steps[0].dh else None
     if conv == "standard":
         cols = [r"$\theta_i$", r"$d_i$", r"$a_i$", r"$\alpha_i$"]
         order = (4, 3, 2, 1)
@@ -52,7 +52,7 @@ def dh_table_latex(chain) -> str:
         cols = [r"$\alpha_{i-1}$", r"$a_{i-1}$", r"$d_i$", r"$\theta_i$"]
         order = (1, 2, 3, 4)
     lines = [r"\begin{tabular}{c|cccc|c}", r"\hline", "$i$ & " + " & ".join(cols) + r" & joint \\ \hline"]
-    for i, link in enumerate(chain.links, start=1):
+    for i, link in enumerate(chain.steps, start=1):
         label = escape_text(link.name) if link.name else str(i)
         kind = escape_text(str(link.kind))
         if link.dh is None:
@@ -77,13 +77,13 @@ def dh_table_text(chain) -> str:
     2      0            l_1      0    theta_2  R
     Tool   0            l_2      0    0        fixed
     """
-    conv = chain.links[0].dh[0] if chain.links and chain.links[0].dh else None
+    conv = chain.steps[0].dh[0] if chain.steps and chain.steps[0].dh else None
     if conv == "standard":
         head, order = ["theta_i", "d_i", "a_i", "alpha_i"], (4, 3, 2, 1)
     else:
         head, order = ["alpha_{i-1}", "a_{i-1}", "d_i", "theta_i"], (1, 2, 3, 4)
     rows = [["i"] + head + ["joint"]]
-    for i, link in enumerate(chain.links, start=1):
+    for i, link in enumerate(chain.steps, start=1):
         label = link.name or str(i)
         vals = [sp.sstr(link.dh[k]) for k in order] if link.dh else ["(general)", "", "", ""]
         rows.append([label] + vals + [link.kind])
@@ -103,13 +103,13 @@ def dh_table_markdown(chain) -> str:
     | 1 | $0$ | $0$ | $0$ | $\\theta_{1}$ | R |
     """
     p = LectureLatexPrinter(compact=False)
-    conv = chain.links[0].dh[0] if chain.links and chain.links[0].dh else None
+    conv = chain.steps[0].dh[0] if chain.steps and chain.steps[0].dh else None
     if conv == "standard":
         cols, order = [r"$\theta_i$", r"$d_i$", r"$a_i$", r"$\alpha_i$"], (4, 3, 2, 1)
     else:
         cols, order = [r"$\alpha_{i-1}$", r"$a_{i-1}$", r"$d_i$", r"$\theta_i$"], (1, 2, 3, 4)
     lines = ["| $i$ | " + " | ".join(cols) + " | joint |", "|" + "---|" * (len(cols) + 2)]
-    for i, link in enumerate(chain.links, start=1):
+    for i, link in enumerate(chain.steps, start=1):
         label = (link.name or str(i)).replace("|", "/")
         if link.dh is None:
             lines.append(f"| {label} | (general joint) | | | | {link.kind} |")
@@ -195,7 +195,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
               "singularities": "singularities", "statics": "statics"}
     doc = Derivation(title if title is not None else f"{chain.name}: {titles[what]}", author)
     doc.heading("Denavit-Hartenberg parameters")
-    conv = chain.links[0].dh[0] if chain.links[0].dh else "general"
+    conv = chain.steps[0].dh[0] if chain.steps[0].dh else "general"
     pr = LectureLatexPrinter()
     doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *_commas(list(chain.coordinates)), "."])
     doc.paragraph(dh_table_latex(chain), latex=True, plain=dh_table_text(chain), markdown=dh_table_markdown(chain))
@@ -245,7 +245,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     for e in vel[1:]:
         i = e.frame
         lab, prev = chain.frame_label(i), chain.frame_label(i - 1)
-        kind = chain.links[i - 1].kind
+        kind = chain.steps[i - 1].kind
         if steps:
             what_joint = {"R": "rotary joint", "P": "prismatic joint"}.get(kind, "fixed frame")
             doc.paragraph([f"Link {i}" if lab == str(i) else "Frame ", *([] if lab == str(i) else [_frame(chain, i)]),
@@ -295,7 +295,7 @@ def _program_sections(doc, chain, what, j, progress):
 
 def _joint_index(chain, i):
     """The index in ``chain.coordinates`` of frame ``i``'s joint variable."""
-    k = sum(1 for link in chain.links[:i - 1] if link.kind in ("R", "P"))
+    k = sum(1 for link in chain.steps[:i - 1] if link.kind in ("R", "P"))
     return min(k, len(chain.coordinates) - 1)
 
 
@@ -413,7 +413,7 @@ def _commas(exprs):
 
 
 def _ref(chain, i, which):
-    kind = chain.links[i - 1].kind
+    kind = chain.steps[i - 1].kind
     if kind == "R":
         return "13" if which == "omega" else "14"
     if kind == "P":

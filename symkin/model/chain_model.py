@@ -1,0 +1,353 @@
+"""The chain model: steps, Denavit–Hartenberg rows, forward kinematics, parameters.
+
+A chain is a tuple of :class:`~symkin.model.joints.Step` values. Step i
+takes frame {i-1} to frame {i} as ``{}^{i-1}_iT = A · M(q_i) · B`` with
+constant transforms ``A`` (``pre``) and ``B`` (``post``) and a joint motion
+``M``:
+
+* :class:`~symkin.model.joints.Revolute` -- rotation ``rot(axis, θ)`` about a
+  unit axis of the joint frame (θ contains the joint variable, ``θ = q + offset``
+  allowed);
+* :class:`~symkin.model.joints.Prismatic` -- translation ``axis · d`` along a unit axis;
+* :class:`~symkin.model.joints.Fixed` -- no motion (a tool frame, a mounting offset).
+
+Modified DH (Craig; the lecture's own, the default) row i holds
+``(α_{i-1}, a_{i-1}, d_i, θ_i)`` and gives ``A = RotX(α_{i-1}) TransX(a_{i-1})``,
+``M = RotZ(θ_i) TransZ(d_i)``, ``B = I``, so the joint axis is ``ẑ_i`` and
+``{}^{i-1}O_i = (a_{i-1}, -sα d_i, cα d_i)``. Standard DH row i holds
+``(θ_i, d_i, a_i, α_i)`` and gives ``A = I``, ``M = RotZ(θ_i) TransZ(d_i)``,
+``B = TransX(a_i) RotX(α_i)``: the joint axis is ``ẑ_{i-1}``.
+
+Models are immutable values: building one does no symbolic work; transforms
+are computed on request and kept in the model's store
+(:mod:`symkin.model.store`), not in the model.
+
+References
+----------
+Ghosal, lecture 19, eqs. 13–16 (R and P joints, axis along ``ẑ_i``).
+
+Examples
+--------
+>>> from symkin.model.chain_model import ChainModel
+>>> from symkin import coordinates
+>>> from sympy import symbols
+>>> t1, t2 = coordinates("theta_1 theta_2")
+>>> l1, l2 = symbols("l_1 l_2", positive=True)
+>>> arm = ChainModel.from_dh([{"theta": t1}, {"a": l1, "theta": t2}, {"a": l2}])
+>>> arm.coordinates
+(theta_1, theta_2)
+>>> arm.origin(3).T
+Matrix([[l_1*cos(theta_1) + l_2*cos(theta_1 + theta_2), l_1*sin(theta_1) + l_2*sin(theta_1 + theta_2), 0]])
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..core.coordinates import Coordinate
+from ..core.simplification import matmul
+from ..core.simplification import simplify as _simplify
+from ..errors import DHError, FrameIndexError, InputTypeError
+from .dh import dh_link
+from .joints import Prismatic, Revolute, Step, rotation_part, transform, translation_part
+from .store import store_of
+
+__all__ = ["ChainModel"]
+
+
+@dataclass(frozen=True, eq=False)
+class ChainModel:
+    """The model of an open kinematic chain: its steps and constants, frames {0} … {N}.
+
+    The model holds constants only (steps, name, published parameters, the
+    simplifier every result passes through); what is derived from it lives
+    in its :func:`~symkin.model.store.store_of` store, never in the model,
+    and the algorithms of :mod:`symkin.kinematics` are free functions of it.
+    :class:`symkin.SerialChain` is this model with one-line methods calling
+    them. Use :meth:`from_dh` to build one from a DH table, or pass ``steps``.
+
+    Attributes
+    ----------
+    steps : tuple of Step
+        Step i (1-based) takes frame {i-1} to {i} (also as ``links``, the
+        name of symkin 0.1).
+    name : str
+    parameters : dict
+        Published numeric values of the symbolic parameters, if any
+        (use :meth:`subs` to substitute them).
+    simplifier : callable or None
+        What every result of this chain passes through: symkin's fast
+        :func:`symkin.simplify` by default; any callable ``expr -> expr``
+        (e.g. ``sympy.trigsimp``) or ``None`` for raw products. See
+        :meth:`with_simplifier` (``simplify`` is its old name).
+    """
+
+    steps: tuple
+    name: str = "chain"
+    parameters: Mapping = field(default_factory=dict)
+    simplifier: object = field(default=_simplify, repr=False)
+
+    def __post_init__(self):
+        object.__setattr__(self, "steps", tuple(self.steps))
+        seen = {}
+        for i, link in enumerate(self.steps, start=1):
+            if not isinstance(link, Step):
+                raise DHError(f"step {i} is a {type(link).__name__}, not a Step")
+            q = link.joint.variable
+            if q is not None:
+                if q in seen:
+                    raise DHError(f"coordinate {q} appears in rows {seen[q]} and {i}; each joint needs its own")
+                seen[q] = i
+        object.__setattr__(self, "parameters", dict(self.parameters))
+
+    # -- construction -------------------------------------------------------
+    @property
+    def links(self) -> tuple:
+        """The steps, under the name of symkin 0.1 (``link`` now means the rigid body of frame i)."""
+        return self.steps
+
+    def with_simplify(self, simplify) -> "ChainModel":
+        """The same chain with another simplifier (``None`` for none).
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().with_simplify(None).origin(3)[0]
+        l_1*cos(theta_1) + l_2*(-sin(theta_1)*sin(theta_2) + cos(theta_1)*cos(theta_2))
+        """
+        if simplify is not None and not callable(simplify):
+            raise InputTypeError(f"simplify must be callable or None, not {type(simplify).__name__}")
+        return self._remake(self.steps, self.name, self.parameters, simplify)
+
+    with_simplifier = with_simplify
+
+    @property
+    def simplify(self):
+        """The old name of :attr:`simplifier` (it read like a method to call); the same object."""
+        return self.simplifier
+
+    def _remake(self, steps, name, parameters, simplifier) -> "ChainModel":
+        """A chain of this chain's class (or its ``derived_class``) with other fields."""
+        cls = getattr(type(self), "derived_class", None) or type(self)
+        return cls(steps, name, parameters, simplifier)
+
+    def simplified(self, M):
+        """``M`` through the chain's :attr:`simplifier` (as it is, for ``None``)."""
+        return self._simp(M)
+
+    def _simp(self, M):
+        return M if self.simplifier is None else sp.ImmutableMatrix(self.simplifier(sp.ImmutableMatrix(M)))
+
+    @classmethod
+    def from_dh(cls, rows: Sequence[Mapping], convention: str = "modified", name: str = "chain",
+                parameters: Mapping | None = None) -> "ChainModel":
+        """Build a chain from Denavit–Hartenberg rows.
+
+        Parameters
+        ----------
+        rows : sequence of mappings
+            Keys ``alpha``, ``a``, ``d``, ``theta`` (missing keys are 0),
+            optionally ``name`` and ``joint`` (``"R"``, ``"P"``, ``"fixed"``,
+            checked against where the coordinate is). The joint variable is
+            the coordinate in ``theta`` (R) or in ``d`` (P); a row with no
+            coordinate is a fixed frame (a tool).
+        convention : {"modified", "standard"}
+            ``"modified"`` (Craig, the lecture's): row i is
+            ``(α_{i-1}, a_{i-1}, d_i, θ_i)``. ``"standard"``: row i is
+            ``(θ_i, d_i, a_i, α_i)``.
+        name : str
+        parameters : mapping, optional
+            Numeric values of the symbolic parameters.
+
+        Raises
+        ------
+        DHError
+            For a row that is not a mapping, an unknown key, a coordinate in
+            both θ and d or in two rows, a coordinate in α or a.
+
+        Examples
+        --------
+        >>> from symkin import SerialChain, coordinates
+        >>> q1, d2 = coordinates("theta_1 d_2")
+        >>> SerialChain.from_dh([{"theta": q1}, {"d": d2}]).kinds
+        ('R', 'P')
+        """
+        if convention not in ("modified", "standard"):
+            raise DHError(f"convention must be 'modified' or 'standard', not {convention!r}")
+        if isinstance(rows, Mapping) or isinstance(rows, (str, bytes)):
+            raise DHError("rows must be a sequence of mappings, one per frame")
+        links = tuple(dh_link(r, i, convention) for i, r in enumerate(rows, start=1))
+        if not links:
+            raise DHError("a chain needs at least one row")
+        return cls(links, name, parameters or {})
+
+    # -- structure ----------------------------------------------------------
+    @property
+    def n_frames(self) -> int:
+        """Number of frames after the base: frames are 0 … n_frames."""
+        return len(self.steps)
+
+    @property
+    def kinds(self) -> tuple[str, ...]:
+        """Joint kind of each step (``'R'``, ``'P'``, ``'fixed'``)."""
+        return tuple(link.kind for link in self.steps)
+
+    @property
+    def coordinates(self) -> tuple[Coordinate, ...]:
+        """The joint variables, in order."""
+        return tuple(link.joint.variable for link in self.steps if link.joint.variable is not None)
+
+    @property
+    def rates(self) -> tuple[Coordinate, ...]:
+        """The joint rates ``q̇``, in order."""
+        return tuple(q.rate for q in self.coordinates)
+
+    @property
+    def dof(self) -> int:
+        return len(self.coordinates)
+
+    def frame_label(self, i: int) -> str:
+        """Label of frame i in formulas: its link name (``Tool``) or its number.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_3r
+        >>> [planar_3r().frame_label(i) for i in (0, 3, 4)]
+        ['0', '3', 'Tool']
+        """
+        i = self.check_index(i)
+        name = self.steps[i - 1].name if i > 0 else None
+        return name if name and name.isalnum() else str(i)
+
+    def joint_frame(self, q) -> int:
+        """The frame index whose step holds the joint variable ``q``."""
+        for i, link in enumerate(self.steps, start=1):
+            if link.joint.variable == q:
+                return i
+        raise KeyError(f"{q} is not a joint variable of {self.name}")
+
+    def check_index(self, i, what="frame") -> int:
+        """Frame ``i`` as an index ``0 … n_frames`` (negative counts from the end), or a clear error.
+
+        Raises
+        ------
+        FrameIndexError
+            For a non-integer or an index out of range (the message gives the range).
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().check_index(-1), planar_2r().n_frames
+        (3, 3)
+        """
+        if isinstance(i, bool) or not isinstance(i, int):
+            raise FrameIndexError(f"{what} index must be an int, got {i!r}")
+        if i < 0:
+            i += self.n_frames + 1
+        if not 0 <= i <= self.n_frames:
+            raise FrameIndexError(f"{what} {i} is out of range: {self.name} has frames 0 … {self.n_frames}")
+        return i
+
+    _check_index = check_index  # symkin 0.1's name
+
+    # -- forward kinematics -------------------------------------------------
+    def _base_transforms(self) -> tuple:
+        return store_of(self).get(("base transforms",), self._make_base_transforms)
+
+    def _make_base_transforms(self) -> tuple:
+        Ts = [sp.ImmutableMatrix.eye(4)]
+        for link in self.steps:
+            T = matmul(Ts[-1], link.transform())
+            Ts.append(transform(self._simp(rotation_part(T)), self._simp(translation_part(T))))
+        return tuple(Ts)
+
+    def transform(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
+        """``{}^j_iT``: the pose of frame {i} described in frame {j}.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().transform(3, 1)[:3, 3].T
+        Matrix([[l_1 + l_2*cos(theta_2), l_2*sin(theta_2), 0]])
+        """
+        i, j = self.check_index(i), self.check_index(j)
+        if j == 0:
+            return self._base_transforms()[i]
+        if i < j:
+            T = self.transform(j, i)
+            R, p = rotation_part(T), translation_part(T)
+            return transform(R.T, self._simp(-R.T * p))
+        T = sp.ImmutableMatrix.eye(4)
+        for link in self.steps[j:i]:
+            T = matmul(T, link.transform())
+        return transform(self._simp(rotation_part(T)), self._simp(translation_part(T)))
+
+    def rotation(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
+        """``{}^j_iR``: the orientation of frame {i} described in frame {j}.
+
+        Rotations in {0} are built on their own (no positions) unless the full
+        transforms are known already; both ways give the same expressions.
+        """
+        i, j = self.check_index(i), self.check_index(j)
+        if j == 0 and store_of(self).peek(("base transforms",)) is None:
+            return self._base_rotations()[i]
+        return rotation_part(self.transform(i, j))
+
+    def _base_rotations(self) -> tuple:
+        return store_of(self).get(("base rotations",), self._make_base_rotations)
+
+    def _make_base_rotations(self) -> tuple:
+        Rs = [sp.ImmutableMatrix.eye(3)]
+        for link in self.steps:
+            Rs.append(self._simp(matmul(Rs[-1], rotation_part(link.transform()))))
+        return tuple(Rs)
+
+    def origin(self, i: int, j: int = 0) -> sp.ImmutableMatrix:
+        """``{}^jO_i``: the origin of frame {i} described in frame {j}."""
+        return translation_part(self.transform(i, j))
+
+    # -- parameters ---------------------------------------------------------
+    def subs(self, values: Mapping | None = None) -> "ChainModel":
+        """A new chain with parameter values substituted (default: published ones).
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().subs({"l_1": 1, "l_2": 2}).origin(3)[0]
+        cos(theta_1) + 2*cos(theta_1 + theta_2)
+        """
+        values = dict(self.parameters if values is None else values)
+        by_name = {}
+        for link in self.steps:
+            for M in (link.pre, link.post, link.joint.motion()):
+                for s in M.free_symbols:
+                    by_name[s.name] = s
+        rep = {}
+        for k, v in values.items():
+            key = by_name.get(k) if isinstance(k, str) else k
+            if key is None:
+                continue
+            if isinstance(v, str):
+                raise DHError(f"subs: the value of {k} is the string {v!r}; give a number or SymPy expression "
+                              "(strings are never evaluated)")
+            try:
+                rep[key] = sp.sympify(v, strict=True)
+            except (sp.SympifyError, TypeError):
+                raise DHError(f"subs: the value of {k} ({v!r}) is not a number or SymPy expression") from None
+        new_links = []
+        for link in self.steps:
+            j = link.joint
+            if isinstance(j, Revolute):
+                j = Revolute(j.angle.xreplace(rep), j.axis.xreplace(rep))
+            elif isinstance(j, Prismatic):
+                j = Prismatic(j.displacement.xreplace(rep), j.axis.xreplace(rep))
+            dh = None if link.dh is None else (link.dh[0],) + tuple(sp.sympify(x).xreplace(rep) for x in link.dh[1:])
+            new_links.append(Step(j, link.pre.xreplace(rep), link.post.xreplace(rep), link.name, dh))
+        return self._remake(tuple(new_links), self.name, {}, self.simplifier)
+
+    def __repr__(self) -> str:
+        kinds = "".join(k if k != "fixed" else "F" for k in self.kinds)
+        return f"{type(self).__name__}({self.name!r}, {kinds}, dof={self.dof})"
