@@ -51,7 +51,8 @@ _NAMES = {
     # kinematics
     **dict.fromkeys(["FrameVelocity", "LinkVelocities", "link_velocities"], ".kinematics.velocities"),
     **dict.fromkeys(["FrameAcceleration", "LinkAccelerations", "link_accelerations"], ".kinematics.accelerations"),
-    **dict.fromkeys(["TASKS", "Jacobian", "jacobian", "singularities"], ".kinematics.jacobian"),
+    **dict.fromkeys(["Jacobian", "jacobian", "singularities"], ".kinematics.jacobian"),
+    "TASKS": ".kinematics.tasks",
     **dict.fromkeys(["AnalyticalJacobian", "analytical_jacobian"], ".kinematics.analytical"),
     **dict.fromkeys(["JacobianDot", "JacobianDotRates", "Hessian", "jacobian_dot", "jacobian_dot_rates", "hessian"],
                     ".kinematics.jacobian_derivatives"),

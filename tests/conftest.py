@@ -1,13 +1,7 @@
-"""Shared fixtures and the one place where numeric tolerances live."""
+"""Shared fixtures (tolerances and helpers are in support.py)."""
 
 import numpy as np
 import pytest
-
-#: Agreement of two double-precision evaluations of the same closed form.
-EXACT_TOL = 1e-12
-#: Central finite differences with step FD_STEP: error O(h²) ≈ 1e-10, plus rounding.
-FD_STEP = 1e-5
-FD_TOL = 1e-7
 
 
 @pytest.fixture

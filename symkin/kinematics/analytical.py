@@ -35,7 +35,8 @@ from __future__ import annotations
 import sympy as sp
 
 from ..spatial.angular_velocity import euler_rate_matrix, euler_singularities
-from .jacobian import task_determinant, default_task, jacobian
+from .jacobian import jacobian
+from .tasks import task_determinant, default_task
 from ..core.results import MatrixResult
 from ..spatial.rotations import parse_sequence
 from ..core.simplification import simplify as _simplify
@@ -98,7 +99,7 @@ class AnalyticalJacobian(MatrixResult):
 
     @property
     def task(self) -> tuple:
-        """The rows :meth:`det` uses (as :func:`symkin.kinematics.jacobian.default_task`)."""
+        """The rows :meth:`det` uses (as :func:`symkin.kinematics.tasks.default_task`)."""
         return default_task(self.matrix, POSE_ROWS)[0]
 
     def det(self, method=None, iszerofunc=None):

@@ -52,7 +52,8 @@ import numpy as np
 import sympy as sp
 
 from ..errors import DependentRowsError, InputError, InputTypeError, ShapeError, SingularConfigurationError, SymkinError
-from .jacobian import ROW_NAMES, default_task, jacobian
+from .jacobian import jacobian
+from .tasks import ROW_NAMES, default_task
 from .jacobian_derivatives import hessian
 from ..model.store import store_of
 from ..core.results import MatrixResult

@@ -51,240 +51,26 @@ Examples
 
 from __future__ import annotations
 
-import functools
 import math
 
 from functools import partial
 
-import numpy as np
 import sympy as sp
 
-from ..errors import DependentRowsError, InputError, InputTypeError, ShapeError
+from ..errors import DependentRowsError, InputError, InputTypeError
 from ..core.results import FrameVector, MatrixResult
 from ..spatial.rotations import as_vector3
 from ..core.simplification import CHAIN, matmul, simplify_with
-from ..core.determinants import RANK_TOL, block_det, factor_pieces, generic_rank, maximal_minors, numeric_samples
-from ..core.singular_sets import SingularSet, factors_of, split_factors
+from ..core.determinants import generic_rank
+from ..core.singular_sets import SingularSet, split_factors
 from ..model.chain_model import ChainModel
+from .tasks import (MAX_MINORS, ROW_NAMES, default_task, describe_determinant, describe_rows,
+                    gram_redundant, row_indices, samples, task_determinant, task_rows)
 from ..model.form import resolve_form
 from ..model.store import result_key, store_of
 from .velocities import link_velocities
 
-__all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity",
-           "ROW_NAMES", "TASKS", "task_rows", "default_task", "task_determinant"]
-
-#: Names of the six rows of a twist ``[V; ω]``, in order.
-ROW_NAMES = ("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z")
-
-#: Named tasks (row presets).
-TASKS = {
-    "full": ROW_NAMES,
-    "position": ROW_NAMES[:3],
-    "orientation": ROW_NAMES[3:],
-    "planar": ("v_x", "v_y", "omega_z"),
-}
-
-
-def task_rows(task, row_names=ROW_NAMES) -> tuple:
-    """Resolve a task (preset name or row names) against the rows a matrix has.
-
-    Parameters
-    ----------
-    task : str or sequence of str
-        ``"full"``, ``"position"``, ``"orientation"``, ``"planar"``, or row
-        names such as ``("v_x", "v_y")``.
-    row_names : sequence of str
-        The rows available (in order).
-
-    Returns
-    -------
-    tuple of str
-        The task's rows, in the matrix's row order.
-
-    Raises
-    ------
-    ValueError
-        Unknown preset, unknown or repeated row name, or a row the matrix
-        does not have.
-
-    Examples
-    --------
-    >>> from symkin.kinematics.jacobian import task_rows
-    >>> task_rows("planar"), task_rows(("omega_z", "v_x"))
-    (('v_x', 'v_y', 'omega_z'), ('v_x', 'omega_z'))
-    """
-    if isinstance(task, str):
-        if task not in TASKS:
-            raise InputError(f"unknown task {task!r}; use one of {', '.join(TASKS)} or row names "
-                             f"from {', '.join(ROW_NAMES)}")
-        names = TASKS[task]
-    else:
-        names = tuple(task)
-        if not names or not all(isinstance(n, str) for n in names):
-            raise InputError(f"a task is a preset name or a non-empty sequence of row names, not {task!r}")
-        bad = [n for n in names if n not in ROW_NAMES]
-        if bad:
-            raise InputError(f"unknown row name {bad[0]!r}; rows are named {', '.join(ROW_NAMES)}")
-        if len(set(names)) != len(names):
-            raise InputError(f"task {task!r} names a row twice")
-    missing = [n for n in names if n not in row_names]
-    if missing:
-        raise InputError(f"row {missing[0]} is not among this Jacobian's rows ({', '.join(row_names)})")
-    return tuple(n for n in row_names if n in names)
-
-
-def default_task(M, row_names=ROW_NAMES) -> tuple:
-    """``(rows, reason)``: the task rows whose rank is the arm's singular set.
-
-    The textbook choice, in this order, each taken only if its rows have
-    full generic rank (:func:`symkin.core.determinants.generic_rank`: rank
-    ``min(rows, joints)`` at seeded random configurations), so that the
-    task's determinant is never identically zero:
-
-    1. the non-zero rows, when there are no more of them than joints
-       (planar 3R → planar rows, 6-axis arms → all rows, 7-axis arms → all
-       rows by maximal minors);
-    2. the position rows, when as many are non-zero as there are joints
-       (planar 2R → v_x, v_y; RRP, SCARA without roll → v_x, v_y, v_z);
-    3. the orientation rows, likewise (a spherical wrist);
-    4. for a **planar arm** (the angular rows have rank one and a constant
-       direction ``u``, the joint axes' common direction, and ``uᵀ J_v ≡ 0``)
-       described in a frame tilted against its plane, the rows the presets
-       would take in the plane's own frame: with rank three the planar rows
-       (v in the plane, ω about u), with two joints the two velocities in
-       the plane, with one joint ω. The rows are taken greedily -- the
-       position rows most nearly in the plane first (smallest ``|u_i|``),
-       then the angular row most nearly along ``u`` -- each kept if it
-       raises the rank. They are a constant invertible combination of the
-       rows in the plane's own frame, so the determinant (or each minor) is
-       the planar one times a constant and the singular set is the planar
-       arm's (``sin θ₂ = 0`` for a 2R);
-    5. otherwise the Gram determinant ``det(JᵀJ)`` of the non-zero rows when
-       J has full column rank (it is the same in every frame); when it has
-       not (dependent columns), the first rows in row order that reach its
-       rank (a redundant task).
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from symkin import robots, SerialChain, coordinates
-    >>> from symkin.kinematics.jacobian import default_task
-    >>> default_task(robots.planar_2r().jacobian().matrix)
-    (('v_x', 'v_y'), 'position rows: more non-zero twist rows than joints')
-
-    A planar 2R whose plane is tilted by α₀ = 0.3 about x₀: its ω rows
-    ``(ω_y, ω_z)`` are two but dependent, so the in-plane rows are taken:
-
-    >>> t1, t2 = coordinates("theta_1 theta_2")
-    >>> arm = SerialChain.from_dh([{"alpha": sp.Rational(3, 10), "theta": t1}, {"a": 1, "theta": t2}, {"a": 1}])
-    >>> default_task(arm.jacobian(form="closed").matrix)[0]
-    ('v_x', 'v_y')
-    """
-    return _default_task(sp.ImmutableMatrix(M), tuple(row_names))
-
-
-@functools.lru_cache(maxsize=256)
-def _default_task(M, row_names):
-    nz_idx = [i for i in range(M.rows) if any(e != 0 for e in M.row(i))]
-    nz = tuple(row_names[i] for i in nz_idx)
-    n = M.cols
-    if not nz:
-        return nz, "non-zero rows"
-    S = _samples(M)
-    if S is None:  # entries without numbers (undefined functions): the presets by their non-zero rows alone
-        pos = tuple(x for x in nz if x in TASKS["position"])
-        ori = tuple(x for x in nz if x in TASKS["orientation"])
-        if len(nz) <= n:
-            return nz, "non-zero rows"
-        if len(pos) == n:
-            return pos, "position rows: more non-zero twist rows than joints"
-        if len(ori) == n:
-            return ori, "orientation rows: more non-zero twist rows than joints (a wrist)"
-        return nz, "non-zero rows (Gram determinant: fewer joints than rows, and not a positioning arm)"
-
-    def full(names):
-        return generic_rank(S, [row_names.index(r) for r in names]) == min(len(names), n)
-
-    r = generic_rank(S, nz_idx)
-    if len(nz) <= n and r == len(nz):
-        return nz, "non-zero rows"
-    pos = tuple(x for x in nz if x in TASKS["position"])
-    if len(pos) == n and full(pos):
-        return pos, "position rows: more non-zero twist rows than joints"
-    ori = tuple(x for x in nz if x in TASKS["orientation"])
-    if len(ori) == n and full(ori):
-        return ori, "orientation rows: more non-zero twist rows than joints (a wrist)"
-    u = _plane_normal(S, row_names)
-    if u is not None:  # a planar arm in a frame tilted against its plane: the presets as in the plane's own frame
-        lin = sorted((x for x in nz if x in TASKS["position"]), key=lambda x: round(abs(u["xyz".index(x[-1])]), 9))
-        ang = sorted((x for x in nz if x in TASKS["orientation"]), key=lambda x: -round(abs(u["xyz".index(x[-1])]), 9))
-        r_v = generic_rank(S, [row_names.index(x) for x in lin])
-        normal = ", ".join(f"{c:.3g}" for c in u)
-        why = f"planar rows: the joint axes are all along ({normal}) in this frame, the motion in the plane normal to it"
-        if r == 3:                                # v in the plane and ω about u (the planar rows); redundant past 3
-            return _greedy_rows(S, row_names, lin + ang, 3), why
-        if n == 2 and r_v == 2:                   # the two velocities in the plane (a planar 2R)
-            return _greedy_rows(S, row_names, lin, 2), why
-        if n == 1 and ang:                        # ω about u
-            return _greedy_rows(S, row_names, ang, 1), why
-    if r == n:
-        return nz, "non-zero rows (Gram determinant: fewer joints than rows, and not a positioning arm)"
-    rows = _greedy_rows(S, row_names, nz, r)
-    return rows, f"rows of full rank: J has rank {r} < {n} joints everywhere (dependent columns)"
-
-
-def _samples(M):
-    """:func:`symkin.core.determinants.numeric_samples` of ``M``, or None where it has no numbers."""
-    try:
-        return numeric_samples(M)
-    except (TypeError, ValueError, ArithmeticError):
-        return None
-
-
-def _greedy_rows(S, row_names, order, k):
-    """The first ``k`` rows of ``order`` that each raise the generic rank, in the matrix's row order."""
-    chosen = []
-    for x in order:
-        if len(chosen) == k:
-            break
-        if generic_rank(S, [row_names.index(y) for y in chosen + [x]]) == len(chosen) + 1:
-            chosen.append(x)
-    return tuple(x for x in row_names if x in chosen)
-
-
-def _plane_normal(S, row_names):
-    """The joint axes' common direction ``u`` of a planar arm (numbers), or None.
-
-    Planar: at every sample the angular rows have rank one with the same
-    direction (up to sign), and the linear rows have no component along it.
-    Needs all six twist rows.
-    """
-    if tuple(row_names) != ROW_NAMES:
-        return None
-    u0 = None
-    for M in S:
-        Jv, Jw = M[:3], M[3:]
-        if generic_rank(Jw[None]) != 1:
-            return None
-        U, _, _ = np.linalg.svd(Jw)
-        u = U[:, 0].real
-        if not np.allclose(U[:, 0].imag, 0, atol=RANK_TOL):
-            return None
-        if u0 is not None and abs(abs(u @ u0) - 1) > RANK_TOL ** 0.5:
-            return None
-        scale = max(np.linalg.norm(Jv), np.linalg.norm(Jw))
-        if np.linalg.norm(u @ Jv) > RANK_TOL ** 0.5 * scale:
-            return None
-        u0 = u
-    k = int(np.argmax(np.abs(u0)))
-    return u0 * np.sign(u0[k])
-
-
-def _describe_rows(rows) -> str:
-    for name, preset in TASKS.items():
-        if tuple(rows) == preset:
-            return f"{name} rows ({', '.join(rows)})"
-    return f"rows {', '.join(rows)}"
+__all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity"]
 
 
 class Jacobian(MatrixResult):
@@ -360,7 +146,7 @@ class Jacobian(MatrixResult):
         if rows is not None and task is not None:
             raise InputError("give task= or rows=, not both")
         if rows is not None:
-            idx = _row_indices(rows, self.rows)
+            idx = row_indices(rows, self.rows)
             names = tuple(self.row_names[i] for i in idx)
             return self.matrix.extract(idx, list(range(self.cols))), names
         names = self.task if task is None else task_rows(task, self.row_names)
@@ -387,7 +173,7 @@ class Jacobian(MatrixResult):
             rows = self._rows_text(names)
             if gram and A.rows < A.cols:  # Σ minors², from the cached minors
                 minors, how = self._cached_determinant(A, names, False)
-                cache[key] = (_gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {rows} (redundant)"
+                cache[key] = (gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {rows} (redundant)"
                               + _dependent_note(self, A, names))
                 return cache[key]
             ch = self.chain
@@ -399,7 +185,7 @@ class Jacobian(MatrixResult):
             if self._generic_rank(A, names) < min(A.shape) and (A.rows >= A.cols
                                                                  or math.comb(A.cols, A.rows) <= MAX_MINORS):
                 d = sp.S.Zero if A.rows >= A.cols else (sp.S.Zero,) * math.comb(A.cols, A.rows)
-                cache[key] = (d, _describe_determinant(A, rows) + _dependent_note(self, A, names))
+                cache[key] = (d, describe_determinant(A, rows) + _dependent_note(self, A, names))
             else:
                 cache[key] = task_determinant(A, names, gram, rows=rows)
         return cache[key]
@@ -408,7 +194,7 @@ class Jacobian(MatrixResult):
         """The rank of the task rows ``A`` almost everywhere (seeded random configurations), cached."""
         cache = self.__dict__.setdefault("_ranks", {})
         if names not in cache:
-            S = _samples(A)
+            S = samples(A)
             cache[names] = min(A.shape) if S is None else generic_rank(S)  # no numbers: taken as independent
         return cache[names]
 
@@ -421,7 +207,7 @@ class Jacobian(MatrixResult):
         the task's determinant is the same in both frames up to sign and
         the frame is not named. Otherwise the text says ``in frame j``.
         """
-        text = _describe_rows(names)
+        text = describe_rows(names)
         j = self.frame
         if j is None or j == 0 or self.chain is None or tuple(names) == ROW_NAMES or not set(names) <= set(ROW_NAMES):
             return text
@@ -499,20 +285,7 @@ class Jacobian(MatrixResult):
         """
         p = "the origin" if self.point.is_zero_matrix else f"point {tuple(self.point)}"
         return (f"Jacobian {self.rows}x{self.cols} of {p} of frame {self.link}, described in frame {self.frame}; "
-                f"task: {_describe_rows(self.task)}")
-
-
-def _row_indices(rows, n):
-    try:
-        idx = [int(r) for r in rows]
-    except (TypeError, ValueError):
-        raise InputError(f"rows= takes row indices, not {rows!r}; use task= for row names") from None
-    bad = [r for r in idx if not 0 <= r < n]
-    if bad:
-        raise ShapeError(f"row index {bad[0]} out of range for a matrix with {n} rows")
-    if len(set(idx)) != len(idx):
-        raise InputError(f"rows {rows!r} repeat a row")
-    return sorted(idx)
+                f"task: {describe_rows(self.task)}")
 
 
 def _coefficients(vec, rates):
@@ -642,72 +415,6 @@ def _closed(chain, frame, point, link, simplify, task) -> Jacobian:
                             row_names=names, task=default)
 
 
-def _gram_redundant(minors):
-    """``det(A Aᵀ) = Σ m_k²`` (Cauchy–Binet), with the factors common to all minors pulled out.
-
-    The minors are products of irreducible factors (:func:`symkin.core.determinants.factor_pieces`),
-    so the common part is read off their factor lists without factoring again.
-    """
-    def key(f):
-        return -f if f.could_extract_minus_sign() else f
-
-    lists = []
-    for m in minors:
-        if m == 0:
-            continue
-        coeff = sp.Mul(*[f for f in sp.Mul.make_args(m) if not f.free_symbols])
-        fs = {}
-        for f, k in factors_of(m):  # signs do not matter: every term is squared
-            fs[key(f)] = fs.get(key(f), 0) + k
-        lists.append((coeff, fs))
-    if not lists:
-        return sp.S.Zero
-    common = {f: min(fs.get(f, 0) for _, fs in lists) for f in lists[0][1]}
-    common = {f: k for f, k in common.items() if k > 0}
-    g = sp.Mul(*[f ** k for f, k in common.items()])
-    rest = sp.Add(*[(c * sp.Mul(*[f ** (k - common.get(f, 0)) for f, k in fs.items()])) ** 2 for c, fs in lists])
-    return g ** 2 * rest
-
-
-#: The most maximal minors a redundant task's singular set is derived from (C(joints, rows) of them).
-MAX_MINORS = 120
-
-
-def task_determinant(A, names, gram=False, rows=None):
-    """``(det, description)`` of a task matrix ``A`` with rows ``names`` (uncached; see :meth:`Jacobian.determinant`).
-
-    Square: det. Deficient (fewer columns): Gram ``det(AᵀA)``. Redundant:
-    the tuple of factored maximal minors, or with ``gram`` the Gram
-    determinant ``det(A Aᵀ) = Σ minors²``. ``rows`` is the rows' text in
-    the description (default :func:`_describe_rows` of ``names``).
-    """
-    A = sp.Matrix(A)
-    how = rows if rows is not None else _describe_rows(names) if names else "no rows"
-    if A.rows == A.cols:
-        return factor_pieces(block_det(A)), _describe_determinant(A, how)
-    if A.rows > A.cols:
-        return factor_pieces(block_det(A.T * A)), _describe_determinant(A, how)
-    count = math.comb(A.cols, A.rows)
-    if count > MAX_MINORS:
-        raise InputError(f"the singular set of the {how} with {A.cols} joints needs all {count} maximal "
-                         f"{A.rows}x{A.rows} minors (more than MAX_MINORS={MAX_MINORS}); choose fewer rows "
-                         "(task=...) or check configurations numerically (the rank of J.lambdify()(q))")
-    minors = tuple(factor_pieces(m) for m in maximal_minors(A))
-    if gram:
-        return _gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {how} (redundant)"
-    return minors, _describe_determinant(A, how)
-
-
-def _describe_determinant(A, how) -> str:
-    """What :func:`task_determinant` takes of ``A`` (whose rows are ``how``), in words."""
-    if A.rows == A.cols:
-        return f"det J of the {how}"
-    if A.rows > A.cols:
-        return f"Gram det(JᵀJ) of the {how} (fewer joints than rows)"
-    return (f"the {math.comb(A.cols, A.rows)} maximal {A.rows}x{A.rows} minors of the {how} "
-            "(redundant: rank is lost where all vanish together)")
-
-
 def _dependent_note(J, A, names) -> str:
     """``": identically zero: ..."`` when the rows ``A`` of ``J`` are dependent everywhere, else ``""``."""
     if J._generic_rank(A, names) >= min(A.shape):
@@ -803,7 +510,7 @@ def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
     coords = J.coordinates
     r = J._generic_rank(A, names)
     if r < min(A.shape):
-        raise DependentRowsError(f"{_describe_determinant(A, J._rows_text(names))}: {_dependent_advice(J)} "
+        raise DependentRowsError(f"{describe_determinant(A, J._rows_text(names))}: {_dependent_advice(J)} "
                                  f"(rank {r} < {min(A.shape)} in every configuration, so the determinant is "
                                  "identically zero and names no singular set)")
     d, how = J._cached_determinant(A, names, False)
@@ -826,7 +533,7 @@ def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
     params = None if J.chain is None else J.chain.parameters
     fams = redundant_families(A, coords, params, factors, angles=angles)
     fams = tuple(f for f in fams if not any(c.factor in common for c in f.conditions))
-    det = _gram_redundant(d) if gram else d
+    det = gram_redundant(d) if gram else d
     return SingularSet(conds + fams, task=names, method="minors", determinant=det, exact=False,
                        description=how, minors=d, frame=J.frame)
 

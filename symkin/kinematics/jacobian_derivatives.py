@@ -57,7 +57,8 @@ from ..errors import InputError
 from ..model.form import resolve_form
 from ..model.store import result_key, store_of
 from ..spatial.rotations import as_vector3
-from .jacobian import ROW_NAMES, jacobian, task_rows
+from .jacobian import jacobian
+from .tasks import ROW_NAMES, task_rows
 from ..core.results import ArrayResult, MatrixResult
 from ..core.simplification import simplify_with
 

@@ -196,7 +196,7 @@ def _task_matrix(A, task, rows):
     if task is not None and rows is not None:
         raise InputError("give task= or rows=, not both")
     if task is not None:
-        from .jacobian import ROW_NAMES, task_rows
+        from .tasks import ROW_NAMES, task_rows
 
         if A.shape[-2] != len(ROW_NAMES):
             raise ShapeError(f"task= names rows of a six-row twist [V; ω], but J has {A.shape[-2]} rows; "

@@ -55,8 +55,8 @@ def _row_value(row, key, i):
     return v
 
 
-def dh_link(row, i: int, convention: str) -> Link:
-    """The :class:`~symkin.model.joints.Link` of DH row ``i`` (a mapping of :data:`DH_KEYS`, ``name``, ``joint``).
+def dh_link(row, i: int, convention: str) -> Step:
+    """The :class:`~symkin.model.joints.Step` of DH row ``i`` (a mapping of :data:`DH_KEYS`, ``name``, ``joint``).
 
     Parameters
     ----------
