@@ -26,9 +26,25 @@ The hook below marks the doctests (they have no file to mark) and stops the
 collection, naming the file, when a test carries no tier.
 """
 
+import doctest
+
 import pytest
 
 TIER_MARKS = ("symbolic", "numeric", "peer")
+
+_from_module = doctest.DocTestFinder._from_module
+
+
+def _from_symkin_module(self, module, obj):
+    """A public class says ``__module__ = "symkin"`` (symkin.lazy.public); its doctests belong to the module
+    that defines it, which it keeps in ``__symkin_path__``."""
+    path = getattr(obj, "__dict__", {}).get("__symkin_path__") if isinstance(obj, type) else None
+    if path is not None and module is not None:
+        return path == module.__name__
+    return _from_module(self, module, obj)
+
+
+doctest.DocTestFinder._from_module = _from_symkin_module
 
 #: Files whose doctests are slow (paths relative to the repo root). Doctests
 #: cannot carry marks of their own, so they are listed here.

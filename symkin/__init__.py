@@ -70,7 +70,7 @@ _NAMES = {
     "init_printing": ".report.jupyter",
 }
 
-_getattr, __dir__, _public = _attach(__name__, _NAMES, modules=("robots", "parallel"))
+_getattr, _dir, _public = _attach(__name__, _NAMES, modules=("robots", "parallel"))
 
 
 def __getattr__(name):
@@ -86,3 +86,7 @@ def __getattr__(name):
 
 
 __all__ = sorted(_public + ["robots", "parallel", "latex_quantity", "display"])
+
+
+def __dir__():
+    return sorted(set(_dir()) | set(__all__))

@@ -32,6 +32,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .core.simplification import CHAIN
+from .lazy import public
 from .kinematics import accelerations, analytical, inverse, jacobian, jacobian_derivatives, statics, velocities
 from .model.chain_model import ChainModel
 from .model.dh import DH_KEYS
@@ -228,4 +229,4 @@ class SerialChain(ChainModel):
         return statics.joint_forces(self, force, moment, frame, method, form)
 
 
-SerialChain.__module__ = "symkin"
+public(SerialChain)  # symkin.SerialChain: reprs and pickles name no internal module

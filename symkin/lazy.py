@@ -10,8 +10,8 @@ Examples
 >>> import types
 >>> from symkin.lazy import attach
 >>> getattr_, dir_, all_ = attach("symkin.core", {"coordinates": ".coordinates"})
->>> getattr_("coordinates").__module__
-'symkin.core.coordinates'
+>>> getattr_("coordinates").__name__
+'coordinates'
 >>> all_
 ['coordinates']
 >>> getattr_("nothing")
@@ -25,7 +25,10 @@ from __future__ import annotations
 import importlib
 import sys
 
-__all__ = ["attach"]
+__all__ = ["attach", "public", "PUBLIC_MODULE"]
+
+#: The module every public class and function names as its own (NumPy's ``set_module``).
+PUBLIC_MODULE = "symkin"
 
 
 def attach(package: str, names: dict, modules: tuple = ()):
@@ -64,3 +67,30 @@ def attach(package: str, names: dict, modules: tuple = ()):
         return sorted(set(names) | set(modules) | set(vars(sys.modules[package])))
 
     return __getattr__, __dir__, sorted(names)
+
+
+def public(*objects):
+    """Give each object ``__module__ = "symkin"`` (NumPy's ``set_module``); returns the first.
+
+    Reprs, tracebacks' exception names and pickles then say ``symkin.Jacobian``
+    rather than the module that defines it (a pickle loads through
+    ``symkin``'s facade, whatever the layout). The defining module stays in
+    ``__symkin_path__`` (the doctest collector reads it there).
+
+    Examples
+    --------
+    >>> class Demo:
+    ...     pass
+    >>> public(Demo).__module__, Demo.__symkin_path__
+    ('symkin', 'symkin.lazy')
+    """
+    for obj in objects:
+        if obj.__module__ == PUBLIC_MODULE and hasattr(obj, "__symkin_path__"):
+            continue  # an alias of an object made public already (Link is Step)
+        path = obj.__module__
+        obj.__module__ = PUBLIC_MODULE
+        try:
+            obj.__symkin_path__ = path
+        except (AttributeError, TypeError):  # a builtin-like object without a __dict__
+            pass
+    return objects[0] if objects else None

@@ -9,7 +9,8 @@ once, naming them. Pickles that name an old path load the same way.
 
 Examples
 --------
->>> import warnings
+>>> import sys, warnings
+>>> _ = sys.modules.pop("symkin.walk", None)     # (imported once already, it does not warn again)
 >>> with warnings.catch_warnings(record=True) as w:
 ...     warnings.simplefilter("always")
 ...     from symkin.walk import axis_map
@@ -51,7 +52,7 @@ MOVED = {
     "walk": ("kinematics.program_propagation",),
     "propagation": ("kinematics.velocities",),
     "acceleration": ("kinematics.accelerations",),
-    "jacobians": ("kinematics.jacobian", "kinematics.tasks", "kinematics.singularities"),
+    "jacobians": ("kinematics.jacobian", "kinematics.tasks"),
     "analytical": ("kinematics.analytical",),
     "hessian": ("kinematics.jacobian_derivatives",),
     "program_dot": ("kinematics.derivative_programs",),
@@ -88,6 +89,11 @@ class _OldPath(types.ModuleType):
                 return getattr(module, name)
         raise AttributeError(f"module {self.__name__!r} has no attribute {name!r} "
                              f"(it moved to symkin.{self.__targets__[0]})")
+
+    def __call__(self, *args, **kwargs):
+        """``symkin.hessian`` is a function and was a module: after ``import symkin.hessian`` the package's
+        attribute is this module, so calling it calls the function of its name."""
+        return self.__getattr__(self.__name__.rpartition(".")[2])(*args, **kwargs)
 
     def __dir__(self):
         found = set()

@@ -42,6 +42,7 @@ from sympy.printing.latex import translate
 from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.pretty.stringpict import prettyForm
 from ..errors import InputError, InputTypeError
+from ..lazy import public
 
 __all__ = [
     "Coordinate",
@@ -312,3 +313,5 @@ def time_derivative(expr):
     expr = sp.sympify(expr)
     coords = sorted(expr.atoms(Coordinate), key=sp.default_sort_key)
     return sp.Add(*[expr.diff(c) * c.rate for c in coords])
+
+public(Coordinate, coordinate, coordinates, coordinates_of, dot, time_derivative)  # symkin.Coordinate …: reprs and pickles name no internal module

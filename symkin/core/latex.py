@@ -41,6 +41,7 @@ from sympy.printing.latex import LatexPrinter, translate
 
 from .coordinates import Coordinate
 from ..errors import InputError, InputTypeError
+from ..lazy import public
 
 __all__ = ["LectureLatexPrinter", "SafeLatexPrinter", "latex", "quantity", "escape_text", "escape_math",
            "name_latex", "compact_index", "as_printable"]
@@ -565,3 +566,5 @@ def quantity(kind: str, i=None, ref=None) -> str:
     if ref is None:
         ref = i if kind in ("omega", "V", "omega_dot", "V_dot") else 0
     return _KINDS[kind] % {"ref": _frame(ref), "i": _frame(i) if i is not None else ""}
+
+public(LectureLatexPrinter, latex)  # symkin.LectureLatexPrinter …: reprs and pickles name no internal module

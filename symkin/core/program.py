@@ -50,6 +50,7 @@ from collections.abc import Mapping
 import sympy as sp
 
 from ..errors import InputError, InputTypeError
+from ..lazy import public
 
 __all__ = ["Program"]
 
@@ -188,12 +189,12 @@ class Program:
         from ..numeric.dispatch import lambdify
 
         if params is None:
-            params = self._default_params()
-        return lambdify(list(self._lambdify_args()) if args is None else args, self, backend=backend,
+            params = self.default_params()
+        return lambdify(list(self.lambdify_args()) if args is None else args, self, backend=backend,
                         params=params)
 
     # -- the result protocol (as symkin.core.results's closed forms have it) -----
-    def _lambdify_args(self) -> tuple:
+    def lambdify_args(self) -> tuple:
         """The argument groups: :attr:`arg_groups`, else the inputs by derivative order (``q``, ``q̇``)."""
         if self.arg_groups is not None:
             return self.arg_groups
@@ -202,7 +203,7 @@ class Program:
             orders.setdefault(getattr(s, "order", 0), []).append(s)
         return tuple(tuple(orders[k]) for k in sorted(orders))
 
-    def _default_params(self):
+    def default_params(self):
         return self.parameters or None
 
     def cse(self):
@@ -332,4 +333,4 @@ def _live(assignments, outputs) -> tuple:
             needed |= e.free_symbols
     return tuple(reversed(keep))
 
-
+public(Program)  # symkin.Program: reprs and pickles name no internal module

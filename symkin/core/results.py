@@ -21,6 +21,27 @@ Methods a result adds or redefines, on purpose and documented on each class:
 rows, see :mod:`symkin.kinematics.jacobian`) and ``singularities``. Everything else
 is the SymPy Matrix API unchanged.
 
+The result protocol
+-------------------
+What a caller (``lambdify``, statics, inverse velocity, documents, the
+command) may ask of any symkin result, closed form or
+:class:`symkin.Program` alike, so that neither is ever a branch in a caller:
+
+``form``
+    ``"closed"`` or ``"program"``.
+``lambdify_args()``
+    The argument groups of its numeric function (a tuple of symbol
+    sequences: the joint coordinates; for J̇ also their rates …).
+``default_params()``
+    The published parameter values it is evaluated with by default (its
+    chain's or mechanism's), or ``None``.
+``lambdify(backend=, params=)``
+    ``symkin.lambdify(lambdify_args(), self, …)`` with those defaults.
+``latex_label``
+    The lecture's symbol for it (``{}^{0}J``), where it has one.
+``make(value, **meta)`` (classmethod)
+    How symkin builds a result: the value and its metadata (``_meta``).
+
 Examples
 --------
 >>> import numpy as np, sympy as sp
@@ -47,14 +68,11 @@ from sympy.core.basic import Basic
 from sympy.core.containers import Tuple
 from sympy.core.numbers import Integer
 from ..errors import InputTypeError
+from ..lazy import public
 
 __all__ = ["MatrixResult", "ArrayResult", "FrameVector", "AngularQuantity"]
 
 _Plain = sp.ImmutableDenseMatrix
-
-
-def _rebuild(cls, matrix, meta):
-    return cls._result(matrix, **meta)
 
 
 class _Result:
@@ -67,16 +85,22 @@ class _Result:
     _meta: tuple = ()
 
     def __reduce_ex__(self, protocol):
-        return _rebuild, (type(self), self._plain, {k: getattr(self, k) for k in self._meta})
+        # the class's own constructor, so a pickle names symkin.<Class> and nothing else
+        return type(self).from_pickle, (self._plain, {k: getattr(self, k) for k in self._meta})
+
+    @classmethod
+    def from_pickle(cls, value, meta):
+        """What a pickle of a result calls: :meth:`make` with the metadata it kept."""
+        return cls.make(value, **meta)
 
     def __reduce__(self):
         return self.__reduce_ex__(2)
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         """The argument groups of :meth:`lambdify` (a tuple of symbol sequences)."""
         raise NotImplementedError(f"{type(self).__name__} does not say its arguments")
 
-    def _default_params(self):
+    def default_params(self):
         return None
 
     def lambdify(self, backend: str = "numpy", params=None):
@@ -100,8 +124,8 @@ class _Result:
         from ..numeric.dispatch import lambdify
 
         if params is None:
-            params = self._default_params()
-        return lambdify(list(self._lambdify_args()), self._plain, backend=backend, params=params)
+            params = self.default_params()
+        return lambdify(list(self.lambdify_args()), self._plain, backend=backend, params=params)
 
     def _sympyrepr(self, printer) -> str:
         return printer._print(self._plain)  # srepr names the plain class, so eval(srepr(J)) works
@@ -111,7 +135,7 @@ class MatrixResult(_Result, _Plain):
     """Base of symkin's matrix-valued results: an ``ImmutableMatrix`` with metadata.
 
     Subclasses list their metadata names in ``_meta`` and are built with
-    :meth:`_result`; calling the class like a matrix constructor gives a
+    :meth:`make`; calling the class like a matrix constructor gives a
     plain ``ImmutableMatrix`` (this is what SymPy's internals do).
 
     Attributes
@@ -123,12 +147,12 @@ class MatrixResult(_Result, _Plain):
     --------
     >>> from symkin.core.results import MatrixResult
     >>> import sympy as sp
-    >>> r = MatrixResult._result(sp.Matrix([[1, 2]]))
+    >>> r = MatrixResult.make(sp.Matrix([[1, 2]]))
     >>> r.matrix, type(r.matrix).__name__
     (Matrix([[1, 2]]), 'ImmutableDenseMatrix')
     """
 
-    _latex_label = None  # a LaTeX name shown in Jupyter, e.g. "{}^{0}[J]"
+    latex_label = None  # a LaTeX name shown in Jupyter, e.g. "{}^{0}[J]"
     form = "closed"  # closed-form entries (a symkin.core.program.Program says "program")
 
     # --- construction: SymPy's generic paths give plain matrices -----------
@@ -148,7 +172,7 @@ class MatrixResult(_Result, _Plain):
         return _Plain
 
     @classmethod
-    def _result(cls, matrix, **meta):
+    def make(cls, matrix, **meta):
         """Build a result from a matrix (anything ``ImmutableMatrix`` takes) and metadata."""
         unknown = set(meta) - set(cls._meta)
         if unknown:
@@ -181,7 +205,7 @@ class MatrixResult(_Result, _Plain):
         from .latex import latex
 
         body = latex(self.matrix)
-        label = self._latex_label() if callable(self._latex_label) else None
+        label = self.latex_label() if callable(self.latex_label) else None
         return "%s = %s" % (label, body) if label else body
 
     def _repr_latex_(self) -> str:
@@ -209,12 +233,12 @@ class ArrayResult(_Result, _PlainArray):
     --------
     >>> import sympy as sp
     >>> from symkin.core.results import ArrayResult
-    >>> a = ArrayResult._result(sp.Array([[[1, 2]], [[3, 4]]]))
+    >>> a = ArrayResult.make(sp.Array([[[1, 2]], [[3, 4]]]))
     >>> a.shape, a == a.array, type(2 * a).__name__, type(a[0]).__name__
     ((2, 1, 2), True, 'ImmutableDenseNDimArray', 'ImmutableDenseNDimArray')
     """
 
-    _latex_label = None
+    latex_label = None
     form = "closed"
 
     def __new__(cls, *args, **kwargs):
@@ -229,7 +253,7 @@ class ArrayResult(_Result, _PlainArray):
         return _PlainArray
 
     @classmethod
-    def _result(cls, array, **meta):
+    def make(cls, array, **meta):
         """Build a result from an array (anything ``ImmutableDenseNDimArray`` takes) and metadata."""
         unknown = set(meta) - set(cls._meta)
         if unknown:
@@ -291,15 +315,15 @@ class FrameVector(MatrixResult):
 
     _meta = ("quantity", "frame", "described_in", "chain", "point")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         if self.quantity in ("omega_dot", "V_dot", "twist_dot"):  # accelerations: q, q_dot and q_ddot
             return _chain_args(self.chain) + (tuple(q.rate.rate for q in self.chain.coordinates),)
         return _chain_args(self.chain)
 
-    def _default_params(self):
+    def default_params(self):
         return None if self.chain is None else self.chain.parameters
 
-    def _latex_label(self):
+    def latex_label(self):
         from .latex import quantity
 
         if self.chain is None:
@@ -359,13 +383,13 @@ class AngularQuantity(MatrixResult):
 
     _meta = ("quantity", "coordinates", "sequence")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         qs = tuple(self.coordinates or ())
         if self.quantity in ("E_s", "E_b"):
             return (qs,)
         return (qs, tuple(q.rate for q in qs))
 
-    def _latex_label(self):
+    def latex_label(self):
         from .latex import quantity
 
         kind, i, ref = _ANGULAR_LABELS[self.quantity]
@@ -375,3 +399,5 @@ class AngularQuantity(MatrixResult):
         seq = f" ({self.sequence})" if self.sequence else ""
         names = ", ".join(str(q) for q in self.coordinates or ())
         return f"{self.quantity}{seq} {self.rows}x{self.cols} in {names or 'no coordinates'}"
+
+public(AngularQuantity, FrameVector, MatrixResult, ArrayResult)  # symkin.AngularQuantity …: reprs and pickles name no internal module

@@ -32,6 +32,7 @@ from sympy.polys.rings import ring
 
 from .coordinates import Coordinate
 from ..errors import InputError
+from ..lazy import public
 
 __all__ = ["trig_reduce", "trig_reduce_matrix", "simplify", "simplify_with", "CHAIN", "is_trig_zero", "trig_equal", "cse", "count_ops_cse"]
 
@@ -489,3 +490,5 @@ def simplify_with(simplifier, expr, group: str | None = "rates"):
     if simplifier is simplify:
         return simplify(expr, group=group)
     return simplifier(expr)
+
+public(count_ops_cse, cse, simplify, trig_equal, trig_reduce)  # symkin.count_ops_cse …: reprs and pickles name no internal module

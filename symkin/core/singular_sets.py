@@ -39,6 +39,7 @@ import sympy as sp
 
 from .determinants import block_det, factor_pieces, maximal_minors  # noqa: F401 (moved there; importable here)
 from ..errors import InputError
+from ..lazy import public
 
 __all__ = ["Singularity", "Conjunction", "SingularFamily", "SingularSet", "singular_conditions", "split_factors",
            "never_zero", "factors_of"]
@@ -517,3 +518,5 @@ class SingularSet(Sequence):
 
     def _repr_latex_(self) -> str:
         return "$$%s$$" % self._lecture_latex()
+
+public(SingularFamily, SingularSet, Singularity, never_zero, singular_conditions)  # symkin.SingularFamily …: reprs and pickles name no internal module

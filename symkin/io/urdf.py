@@ -104,6 +104,7 @@ from .grammar import MAX_FILE_BYTES, RobotFileError
 from .safe_text import read_text
 from ..model.joints import Mimic
 from ..spatial.rotations import rot_x, rot_y, rot_z
+from ..lazy import public
 
 __all__ = ["from_urdf", "URDFChain", "Snap", "SNAP_TOL", "SNAP_STEP", "TINY", "MAX_JOINTS", "MAX_LINKS",
            "MAX_XML_DEPTH", "MAX_ABS_NUMBER", "MAX_NUMBER_CHARS", "MAX_EXPONENT", "MAX_FILE_BYTES"]
@@ -573,3 +574,5 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
     rank = {"xyz": 0, "rpy": 1, "axis": 2, "mimic offset": 3}
     snapped = sorted(snapper.changes, key=lambda c: (place[c.joint], rank[c.field.split("[")[0]], c.field))
     return URDFChain(steps, root.get("name", "urdf-robot"), snapped=tuple(snapped))
+
+public(URDFChain, from_urdf)  # symkin.URDFChain …: reprs and pickles name no internal module

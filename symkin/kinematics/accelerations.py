@@ -43,11 +43,12 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..core.coordinates import time_derivative
-from .velocities import FrameSequence, _aligned
+from .velocities import FrameSequence, aligned
 from ..core.results import FrameVector
 from ..core.simplification import CHAIN, matmul, simplify_with
 from ..errors import InputError
 from ..model.store import store_of
+from ..lazy import public
 
 __all__ = ["FrameAcceleration", "LinkAccelerations", "link_accelerations", "MAX_OPS"]
 
@@ -87,24 +88,24 @@ class FrameAcceleration:
 
     def __post_init__(self):
         for name, kind in (("omega_dot", "omega_dot"), ("v_dot", "V_dot")):
-            object.__setattr__(self, name, FrameVector._result(
+            object.__setattr__(self, name, FrameVector.make(
                 getattr(self, name), quantity=kind, frame=self.frame, described_in=self.described_in,
                 chain=self.chain, point=None))
 
     @property
     def twist_dot(self) -> FrameVector:
         """``[V̇; ω̇]`` (6×1), linear first as the twists."""
-        return FrameVector._result(sp.ImmutableMatrix.vstack(self.v_dot.matrix, self.omega_dot.matrix),
+        return FrameVector.make(sp.ImmutableMatrix.vstack(self.v_dot.matrix, self.omega_dot.matrix),
                                    quantity="twist_dot", frame=self.frame, described_in=self.described_in,
                                    chain=self.chain, point=None)
 
     def _lecture_rows(self) -> list:
         from ..core.latex import latex
 
-        return [r"%s &= %s" % (x._latex_label(), latex(x.matrix)) for x in (self.omega_dot, self.v_dot)]
+        return [r"%s &= %s" % (x.latex_label(), latex(x.matrix)) for x in (self.omega_dot, self.v_dot)]
 
     def _lecture_latex(self) -> str:
-        return _aligned(self._lecture_rows())
+        return aligned(self._lecture_rows())
 
     def _repr_latex_(self) -> str:
         return "$$%s$$" % self._lecture_latex()
@@ -242,3 +243,5 @@ def _outward(chain, simplify, progress, max_ops) -> LinkAccelerations:
         if progress is not None:
             progress(i, chain.n_frames)
     return LinkAccelerations(chain, entries, None)
+
+public(FrameAcceleration, LinkAccelerations, link_accelerations)  # symkin.FrameAcceleration …: reprs and pickles name no internal module

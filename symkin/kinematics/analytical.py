@@ -42,6 +42,7 @@ from ..spatial.rotations import parse_sequence
 from ..core.simplification import simplify as _simplify
 from ..core.singular_sets import SingularSet, split_factors
 from ..errors import InputError
+from ..lazy import public
 
 __all__ = ["AnalyticalJacobian", "analytical_jacobian", "POSE_ROWS"]
 
@@ -84,13 +85,13 @@ class AnalyticalJacobian(MatrixResult):
     _meta = ("sequence", "intrinsic", "angles", "frame", "extra_singularities", "geometric", "chain",
              "coordinates")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         return (self.coordinates, self.angles)
 
-    def _default_params(self):
+    def default_params(self):
         return None if self.chain is None else self.chain.parameters
 
-    def _latex_label(self) -> str:
+    def latex_label(self) -> str:
         return "{}^{%s}[J]_{a}" % self.frame
 
     @property
@@ -193,6 +194,8 @@ def analytical_jacobian(chain, euler: str = "ZYX", frame: int = 0, intrinsic: bo
         lambda e: sp.factor_terms(_simplify(sp.together(e) * detE, group=None)) / detE)
     bottom = (Einv * M[3:, :]).applyfunc(lambda e: sp.factor_terms(sp.cancel(e)))
     A = sp.Matrix.vstack(M[:3, :], bottom)
-    return AnalyticalJacobian._result(A, sequence=seq, intrinsic=intrinsic, angles=angles, frame=j,
+    return AnalyticalJacobian.make(A, sequence=seq, intrinsic=intrinsic, angles=angles, frame=j,
                                       extra_singularities=euler_singularities(seq, angles, intrinsic),
                                       geometric=G, chain=chain, coordinates=chain.coordinates)
+
+public(AnalyticalJacobian, analytical_jacobian)  # symkin.AnalyticalJacobian …: reprs and pickles name no internal module

@@ -60,6 +60,7 @@ from ..core.results import MatrixResult
 from ..core.simplification import count_ops_cse, simplify_with
 from .statics import manipulability as _manipulability
 from .statics import manipulability_gradient as _manipulability_gradient
+from ..lazy import public
 
 __all__ = ["SingularConfigurationError", "InverseJacobian", "JointRates", "InverseVelocity", "inverse_jacobian",
            "joint_rates", "MAX_INVERSE_OPS", "DAMPING"]
@@ -90,13 +91,13 @@ class InverseJacobian(MatrixResult):
 
     _meta = ("coordinates", "frame", "row_names", "singular", "chain")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         return (self.coordinates,)
 
-    def _default_params(self):
+    def default_params(self):
         return None if self.chain is None else self.chain.parameters
 
-    def _latex_label(self) -> str:
+    def latex_label(self) -> str:
         from ..core.latex import quantity
 
         return quantity("J", ref=self.chain.frame_label(self.frame) if self.frame else 0) + "^{-1}"
@@ -119,14 +120,14 @@ class JointRates(MatrixResult):
 
     _meta = ("coordinates", "frame", "singular", "chain", "twist")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         syms = sorted(sp.ImmutableMatrix(self.twist).free_symbols, key=sp.default_sort_key)
         return (self.coordinates,) + ((tuple(syms),) if syms else ())
 
-    def _default_params(self):
+    def default_params(self):
         return None if self.chain is None else self.chain.parameters
 
-    def _latex_label(self) -> str:
+    def latex_label(self) -> str:
         return r"\dot{q}"
 
 
@@ -242,7 +243,7 @@ def _inverse(chain, frame, task) -> InverseJacobian:
         R = sp.Matrix(chain.rotation(k, c))
         adj = simplify_with(chain.simplifier, sp.ImmutableMatrix(adj * sp.diag(R, R)), None)
     inv = sp.ImmutableMatrix(adj.rows, adj.cols, [sp.factor_terms(e / det) if e != 0 else 0 for e in adj])
-    return InverseJacobian._result(inv, coordinates=chain.coordinates, frame=k, row_names=names,
+    return InverseJacobian.make(inv, coordinates=chain.coordinates, frame=k, row_names=names,
                                    singular=Jc.singularities(task=names), chain=chain)
 
 
@@ -299,7 +300,7 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
         V = _twist(twist, len(inv.row_names))
         if at is None:
             q = simplify_with(chain.simplifier, inv.matrix * V, None)
-            return JointRates._result(q, coordinates=chain.coordinates, frame=inv.frame, singular=inv.singular,
+            return JointRates.make(q, coordinates=chain.coordinates, frame=inv.frame, singular=inv.singular,
                                       chain=chain, twist=sp.ImmutableMatrix(V))
         return np.array(inv.at(at) * V, dtype=float).reshape(-1)
     # no closed form (not square, or not compact): a least-squares solve at the configuration, with the
@@ -476,3 +477,5 @@ class InverseVelocity:
 
     def __repr__(self):
         return f"<InverseVelocity of {self.chain.name}: J {self.rows}x{self.dof}, backend={self.backend}>"
+
+public(InverseJacobian, InverseVelocity, JointRates, inverse_jacobian, joint_rates)  # symkin.InverseJacobian …: reprs and pickles name no internal module

@@ -69,6 +69,7 @@ from .tasks import (MAX_MINORS, ROW_NAMES, default_task, describe_determinant, d
 from ..model.form import resolve_form
 from ..model.store import result_key, store_of
 from .velocities import link_velocities
+from ..lazy import public
 
 __all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity"]
 
@@ -265,13 +266,13 @@ class Jacobian(MatrixResult):
         """Singular set of the task rows, see :func:`singularities`."""
         return singularities(self, task=task, rows=rows, gram=gram)
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         return (self.coordinates,)
 
-    def _default_params(self):
+    def default_params(self):
         return None if self.chain is None else self.chain.parameters
 
-    def _latex_label(self) -> str:
+    def latex_label(self) -> str:
         return "{}^{%s}[J]" % self.frame
 
     def describe(self) -> str:
@@ -411,7 +412,7 @@ def _closed(chain, frame, point, link, simplify, task) -> Jacobian:
         M = M.extract([ROW_NAMES.index(r) for r in names], list(range(M.cols)))
     M = sp.ImmutableMatrix(simp(sp.ImmutableMatrix(M)))
     default, _ = default_task(M, names)
-    return Jacobian._result(M, coordinates=chain.coordinates, frame=j, link=N, point=p, chain=chain,
+    return Jacobian.make(M, coordinates=chain.coordinates, frame=j, link=N, point=p, chain=chain,
                             row_names=names, task=default)
 
 
@@ -458,7 +459,7 @@ def _as_jacobian(J) -> Jacobian:
         raise InputTypeError(f"expected a Jacobian, a chain or a matrix, not {type(J).__name__}") from None
     names = ROW_NAMES if M.rows == 6 else tuple(f"row_{i}" for i in range(M.rows))
     coords = tuple(sorted(M.free_symbols, key=sp.default_sort_key))
-    return Jacobian._result(M, coordinates=coords, frame=None, link=None, point=sp.ImmutableMatrix.zeros(3, 1),
+    return Jacobian.make(M, coordinates=coords, frame=None, link=None, point=sp.ImmutableMatrix.zeros(3, 1),
                             chain=None, row_names=names, task=default_task(M, names)[0])
 
 
@@ -596,5 +597,7 @@ def point_velocity(chain, link: int, point=None, frame: int = 0) -> FrameVector:
     """
     J = jacobian(chain, frame=frame, point=point, link=link)
     tw = J.matrix * sp.Matrix(chain.rates)
-    return FrameVector._result(simplify_with(chain.simplifier, sp.ImmutableMatrix(tw)), quantity="twist", frame=J.link,
+    return FrameVector.make(simplify_with(chain.simplifier, sp.ImmutableMatrix(tw)), quantity="twist", frame=J.link,
                                described_in=J.frame, chain=chain, point=J.point)
+
+public(Jacobian, jacobian, singularities)  # symkin.Jacobian …: reprs and pickles name no internal module

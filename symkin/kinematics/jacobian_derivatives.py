@@ -61,6 +61,7 @@ from .jacobian import jacobian
 from .tasks import ROW_NAMES, task_rows
 from ..core.results import ArrayResult, MatrixResult
 from ..core.simplification import simplify_with
+from ..lazy import public
 
 __all__ = ["JacobianDot", "JacobianDotRates", "Hessian", "hessian", "jacobian_dot", "jacobian_dot_rates"]
 
@@ -91,13 +92,13 @@ class JacobianDot(MatrixResult):
 
     _meta = ("coordinates", "frame", "link", "point", "chain", "row_names")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         return (self.coordinates, tuple(q.rate for q in self.coordinates))
 
-    def _default_params(self):
+    def default_params(self):
         return None if self.chain is None else self.chain.parameters
 
-    def _latex_label(self) -> str:
+    def latex_label(self) -> str:
         return _label("J_dot", self.chain, self.frame)
 
     def describe(self) -> str:
@@ -119,7 +120,7 @@ class JacobianDotRates(JacobianDot):
     def describe(self) -> str:
         return f"JacobianDotRates {self.rows}x1 of frame {self.link}, described in frame {self.frame}"
 
-    def _latex_label(self) -> str:
+    def latex_label(self) -> str:
         return _label("J_dot", self.chain, self.frame) + r"\,\dot{q}"
 
 
@@ -142,13 +143,13 @@ class Hessian(ArrayResult):
 
     _meta = ("coordinates", "frame", "link", "point", "chain", "row_names")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         return (self.coordinates,)
 
-    def _default_params(self):
+    def default_params(self):
         return None if self.chain is None else self.chain.parameters
 
-    def _latex_label(self) -> str:
+    def latex_label(self) -> str:
         return _label("H", self.chain, self.frame)
 
     def _repr_latex_(self) -> str:
@@ -352,7 +353,7 @@ def _hessian_closed(chain, frame, point, link, task) -> Hessian:
            for Hj in _hessian_k(chain, k, J0, Jv, w)]
     arr = sp.ImmutableDenseNDimArray([M.tolist() for M in out], (len(out), len(names), J0.cols)) if out \
         else sp.ImmutableDenseNDimArray([], (0, len(names), 0))
-    return Hessian._result(arr, coordinates=chain.coordinates, frame=k, link=N, point=J0.point, chain=chain,
+    return Hessian.make(arr, coordinates=chain.coordinates, frame=k, link=N, point=J0.point, chain=chain,
                            row_names=names)
 
 
@@ -388,7 +389,7 @@ def _jdot_closed(chain, frame, point, link, task) -> JacobianDot:
     J0, Jv, w = _base(chain, k, point, link)
     M = _jdot_k(chain, k, J0, Jv, w)
     M = simplify_with(chain.simplifier, sp.ImmutableMatrix(_rows(names, sp.Matrix(M))), "terms")
-    return JacobianDot._result(M, coordinates=chain.coordinates, frame=k, link=N, point=J0.point, chain=chain,
+    return JacobianDot.make(M, coordinates=chain.coordinates, frame=k, link=N, point=J0.point, chain=chain,
                                row_names=names)
 
 
@@ -423,5 +424,7 @@ def _jdot_rates_closed(chain, frame, point, link, task) -> JacobianDotRates:
     M0 = Jd.matrix * sp.Matrix([q.rate for q in chain.coordinates])
     p = Jd.point
     M = simplify_with(chain.simplifier, sp.ImmutableMatrix(_rows(names, sp.Matrix(M0))), "terms")
-    return JacobianDotRates._result(M, coordinates=chain.coordinates, frame=k, link=N, point=sp.ImmutableMatrix(p),
+    return JacobianDotRates.make(M, coordinates=chain.coordinates, frame=k, link=N, point=sp.ImmutableMatrix(p),
                                     chain=chain, row_names=names)
+
+public(JacobianDot, JacobianDotRates, Hessian, jacobian_dot, jacobian_dot_rates, hessian)  # symkin.JacobianDot …: reprs and pickles name no internal module

@@ -40,6 +40,7 @@ from ..errors import InputError, ShapeError
 from ..core.results import MatrixResult
 from ..spatial.rotations import as_vector3
 from ..core.simplification import simplify_with
+from ..lazy import public
 
 __all__ = [
     "JointForces",
@@ -80,13 +81,13 @@ class JointForces(MatrixResult):
 
     _meta = ("chain", "force", "moment", "frame", "method", "wrench_symbols")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         return (self.chain.coordinates, self.wrench_symbols)
 
-    def _default_params(self):
+    def default_params(self):
         return self.chain.parameters
 
-    def _latex_label(self):
+    def latex_label(self):
         return r"\boldsymbol{\tau}"
 
 
@@ -149,7 +150,7 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
         tau = _inward(chain, f, n, j)
     else:
         raise InputError(f"method must be 'jacobian' or 'propagation', not {method!r}")
-    return JointForces._result(simplify_with(chain.simplifier, sp.ImmutableMatrix(tau)), chain=chain, force=f,
+    return JointForces.make(simplify_with(chain.simplifier, sp.ImmutableMatrix(tau)), chain=chain, force=f,
                                moment=n, frame=j,
                                method=method, wrench_symbols=wrench_symbols(chain, sp.Matrix.vstack(f, n)))
 
@@ -451,3 +452,5 @@ def null_wrench(J, tol: float = 1e-9):
     full[: s.size] = s
     smax = s.max() if s.size else 0.0
     return U[:, full <= tol * max(smax, 1.0)]
+
+public(JointForces, condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid)  # symkin.JointForces …: reprs and pickles name no internal module

@@ -41,6 +41,7 @@ from ..core.simplification import simplify as _simplify
 from ..errors import InputError
 from ..model.form import resolve_form
 from ..model.store import store_of
+from ..lazy import public
 
 __all__ = ["FrameVelocity", "FrameSequence", "LinkVelocities", "link_velocities"]
 
@@ -78,30 +79,30 @@ class FrameVelocity:
 
     def __post_init__(self):
         for name in ("omega", "v"):
-            object.__setattr__(self, name, FrameVector._result(
+            object.__setattr__(self, name, FrameVector.make(
                 getattr(self, name), quantity="V" if name == "v" else "omega", frame=self.frame,
                 described_in=self.described_in, chain=self.chain, point=None))
 
     @property
     def twist(self) -> FrameVector:
         """``[V; ω]`` (6×1), linear first as in the lecture."""
-        return FrameVector._result(sp.ImmutableMatrix.vstack(self.v.matrix, self.omega.matrix), quantity="twist",
+        return FrameVector.make(sp.ImmutableMatrix.vstack(self.v.matrix, self.omega.matrix), quantity="twist",
                                    frame=self.frame, described_in=self.described_in, chain=self.chain, point=None)
 
     def _lecture_rows(self) -> list:
         from ..core.latex import latex
 
-        return [r"%s &= %s" % (x._latex_label(), latex(x.matrix)) for x in (self.omega, self.v)]
+        return [r"%s &= %s" % (x.latex_label(), latex(x.matrix)) for x in (self.omega, self.v)]
 
     def _lecture_latex(self) -> str:
         """``{}^iω_i`` and ``{}^iV_i`` as one ``aligned`` block (no delimiters)."""
-        return _aligned(self._lecture_rows())
+        return aligned(self._lecture_rows())
 
     def _repr_latex_(self) -> str:
         return "$$%s$$" % self._lecture_latex()
 
 
-def _aligned(rows) -> str:
+def aligned(rows) -> str:
     return "\\begin{aligned}" + " \\\\ ".join(rows) + "\\end{aligned}"
 
 
@@ -151,7 +152,7 @@ class FrameSequence(Sequence):
     def _lecture_latex(self) -> str:
         """Every link's vectors (frames 1 … N) as one ``aligned`` block."""
         shown = self._entries[1:] or self._entries
-        return _aligned([row for e in shown for row in e._lecture_rows()])
+        return aligned([row for e in shown for row in e._lecture_rows()])
 
     def _repr_latex_(self) -> str:
         return "$$%s$$" % self._lecture_latex()
@@ -307,3 +308,5 @@ def _outward(chain, simplify, progress, max_ops) -> LinkVelocities:
         if progress is not None:
             progress(i, chain.n_frames)
     return LinkVelocities(chain, entries, None, simplify)
+
+public(FrameVelocity, LinkVelocities, link_velocities)  # symkin.FrameVelocity …: reprs and pickles name no internal module

@@ -54,6 +54,7 @@ from ..errors import DHError, FrameIndexError, InputTypeError
 from .dh import dh_link
 from .joints import Prismatic, Revolute, Step, rotation_part, transform, translation_part
 from .store import store_of
+from ..lazy import public
 
 __all__ = ["ChainModel"]
 
@@ -351,3 +352,5 @@ class ChainModel:
     def __repr__(self) -> str:
         kinds = "".join(k if k != "fixed" else "F" for k in self.kinds)
         return f"{type(self).__name__}({self.name!r}, {kinds}, dof={self.dof})"
+
+public(ChainModel)  # symkin.ChainModel: reprs and pickles name no internal module

@@ -36,6 +36,7 @@ from ..core.coordinates import Coordinate, time_derivative
 from ..errors import DHError
 from ..spatial.rotations import as_vector3, rot
 from ..core.simplification import matmul
+from ..lazy import public
 
 __all__ = ["Joint", "Revolute", "Prismatic", "Fixed", "Mimic", "Step", "Link", "transform", "rotation_part", "translation_part"]
 
@@ -385,3 +386,5 @@ class Step:
 
 #: symkin 0.1's name of :class:`Step`.
 Link = Step
+
+public(Joint, Revolute, Prismatic, Fixed, Mimic, Step, Link)  # symkin.Joint …: reprs and pickles name no internal module

@@ -11,6 +11,7 @@ from collections.abc import Mapping
 from ..errors import InputError
 from .array_backends import array_function, casadi_function, require
 from .functions import NumericFunction, prepare, prepare_program
+from ..lazy import public
 
 __all__ = ["lambdify"]
 
@@ -89,3 +90,5 @@ def lambdify(args, expr, backend: str = "numpy", params: Mapping | None = None, 
     if other is not None:
         return array_function(fn, other, kernel)
     return fn
+
+public(lambdify)  # symkin.lambdify: reprs and pickles name no internal module

@@ -61,6 +61,7 @@ from sympy.printing.c import C99CodePrinter
 
 from .c_build import C_BLOCK, C_FLAGS, CompileError, extension_source, load_extension  # noqa: F401 (C_FLAGS)
 from ..errors import InputError, InputTypeError, ShapeError
+from ..lazy import public
 
 __all__ = ["NumericFunction", "RECIPE_VERSION", "from_recipe", "as_real_array", "build_c", "c_available", "CompileError", "prepare", "prepare_program", "param_map",
            "c_kernel_body", "c_block_body"]
@@ -496,3 +497,5 @@ def c_available() -> bool:
         return bool(abs(f(0.0) - 1.0) < 1e-15)
     except (CompileError, OSError, ImportError):
         return False
+
+public(NumericFunction)  # symkin.NumericFunction: reprs and pickles name no internal module

@@ -39,6 +39,7 @@ from ..core.simplification import is_trig_zero
 from ..core.results import MatrixResult
 from ..core.determinants import block_det, factor_pieces
 from ..core.singular_sets import Conjunction, SingularSet, split_factors
+from ..lazy import public
 
 __all__ = ["ClosedLoop", "LoopVelocity", "LoopMatrix", "TypedSingularity", "SingularityAnalysis", "KINDS"]
 
@@ -124,19 +125,19 @@ class LoopMatrix(MatrixResult):
 
     _meta = ("mechanism", "name", "rates")
 
-    def _lambdify_args(self):
+    def lambdify_args(self):
         return (self.mechanism.variables,) + tuple(self.rates or ())
 
-    def _default_params(self):
+    def default_params(self):
         return self.mechanism.parameters
 
-    def _latex_label(self):
+    def latex_label(self):
         return {"J_x": "J_{x}", "J_theta": r"J_{\theta}", "forward": r"-J_{x}^{-1} J_{\theta}",
                 "inverse": r"-J_{\theta}^{-1} J_{x}"}.get(self.name)
 
 
 def _loop(M, mech, name, rates=()):
-    return LoopMatrix._result(M, mechanism=mech, name=name, rates=tuple(rates))
+    return LoopMatrix.make(M, mechanism=mech, name=name, rates=tuple(rates))
 
 
 @dataclass(frozen=True, eq=False)
@@ -573,3 +574,5 @@ class ClosedLoop:
         """
         return legs_loop(cls, legs, platform_points, position, actuated, orientation, euler, bases, name,
                           parameters, readings)
+
+public(ClosedLoop)  # symkin.ClosedLoop: reprs and pickles name no internal module

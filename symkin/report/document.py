@@ -38,6 +38,7 @@ from .layout import Layout, Row
 from ..core.latex import LectureLatexPrinter, as_printable, escape_text
 from .tex_width import tex_width
 from ..errors import InputError, InputTypeError
+from ..lazy import public
 
 __all__ = ["Derivation", "Tex", "PAGE_WIDTHS"]
 
@@ -526,3 +527,5 @@ def _check_braces(s: str) -> None:
             break
     if depth != 0:
         raise InputError(f"unbalanced braces in LaTeX {s!r}")
+
+public(Derivation)  # symkin.Derivation: reprs and pickles name no internal module

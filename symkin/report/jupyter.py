@@ -39,6 +39,7 @@ import sympy as sp
 
 from ..core.latex import LectureLatexPrinter, as_printable
 from ..errors import InputTypeError
+from ..lazy import public
 
 __all__ = ["init_printing", "lecture_printer", "lecture_latex"]
 
@@ -185,3 +186,5 @@ def init_printing(**kwargs):
     kwargs.setdefault("use_latex", "mathjax")
     sp.init_printing(latex_printer=lecture_printer, **kwargs)
     return lecture_printer
+
+public(init_printing)  # symkin.init_printing: reprs and pickles name no internal module

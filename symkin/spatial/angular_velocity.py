@@ -41,6 +41,7 @@ from ..core.results import AngularQuantity
 from .rotations import ELEMENTARY, as_matrix, as_vector3, check_rotation, euler_factors, skew
 from ..core.simplification import trig_reduce
 from ..core.singular_sets import Singularity, singular_conditions
+from ..lazy import public
 
 __all__ = [
     "Omega_R",
@@ -76,7 +77,7 @@ def _angles(M) -> tuple:
 
 
 def _result(M, quantity, coords, sequence=None) -> AngularQuantity:
-    return AngularQuantity._result(M, quantity=quantity, coordinates=tuple(coords), sequence=sequence)
+    return AngularQuantity.make(M, quantity=quantity, coordinates=tuple(coords), sequence=sequence)
 
 
 def _prepare(R, check=True):
@@ -348,3 +349,5 @@ def point_velocity(R, p, frame: str = "space", simplify: Callable | None = trig_
     if simplify is not None:
         v = v.applyfunc(lambda e: _finish(e, simplify))
     return _result(v, "V_s" if frame == "space" else "V_b", w.coordinates)
+
+public(Omega_L, Omega_R, euler_rate_matrix, euler_singularities, omega_body, omega_space, point_velocity)  # symkin.Omega_L …: reprs and pickles name no internal module

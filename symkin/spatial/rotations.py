@@ -35,6 +35,7 @@ import numpy as np
 import sympy as sp
 
 from ..errors import AxisError, NotARotationError, NotSkewSymmetricError, ShapeError, UnknownSequenceError
+from ..lazy import public
 
 __all__ = [
     "as_vector3",
@@ -481,3 +482,5 @@ def is_rotation(R) -> bool:
     except (NotARotationError, ShapeError):
         return False
     return True
+
+public(check_rotation, euler, is_rotation, rot, rot_x, rot_y, rot_z, skew, vee)  # symkin.check_rotation …: reprs and pickles name no internal module
