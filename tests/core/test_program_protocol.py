@@ -52,7 +52,7 @@ def test_planar_2r_program_lambdify_needs_no_params_and_refuses_with_empty_ones(
         P.lambdify(params={})
 
 
-@pytest.mark.parametrize("n", [9, 12, 30])
+@pytest.mark.parametrize("n", [9, 12, pytest.param(30, marks=pytest.mark.slow)])
 def test_a_long_symbolic_chains_auto_jacobian_lambdifies(n):
     ch = random_dh_chain(n, seed=2)
     J = ch.jacobian()
@@ -62,7 +62,7 @@ def test_a_long_symbolic_chains_auto_jacobian_lambdifies(n):
                                atol=TOL)
 
 
-@pytest.mark.parametrize("n", [9, 14])
+@pytest.mark.parametrize("n", [9, pytest.param(14, marks=pytest.mark.slow)])
 def test_joint_forces_of_a_long_chain_are_j_transpose_f(n):
     ch = random_dh_chain(n, seed=0)
     f, m = sp.symbols("f_x f_y f_z"), sp.symbols("n_x n_y n_z")

@@ -27,7 +27,7 @@ from symkin.core.program import Program
 from symkin.kinematics.program_builders import statics_program
 from symkin.spatial.rotations import rot
 
-from support import FD_ATOL, fd_along, fd_jacobian, fk_function
+from support import FD_ATOL, fd_along, fd_jacobian, fk_function, slow_when
 
 pytestmark = pytest.mark.numeric
 
@@ -73,6 +73,8 @@ def _mimic_chains():
 
 
 CHAINS = {**{k: SerialChain.from_dh(rows, name=k) for k, rows in AFFINE.items()}, **_mimic_chains()}
+#: The mimic chains: their closed forms are differentiated (no cross products), seconds a case: the slow tier.
+MIMIC = frozenset(n for n in CHAINS if n.startswith("mimic"))
 
 
 def _states(chain, k=4, seed=22):
@@ -81,7 +83,7 @@ def _states(chain, k=4, seed=22):
 
 
 @pytest.mark.parametrize("form", ["program", "closed"])
-@pytest.mark.parametrize("name", list(CHAINS))
+@pytest.mark.parametrize("name", slow_when(list(CHAINS), MIMIC))
 def test_jacobian_is_finite_differences_of_fk(name, form):
     chain = CHAINS[name]
     J = chain.jacobian(form=form)
@@ -99,7 +101,7 @@ def test_the_issue_reproducer_gives_the_sign_of_theta_equals_minus_q():
     np.testing.assert_allclose(program, closed, atol=1e-13)
 
 
-@pytest.mark.parametrize("name", list(CHAINS))
+@pytest.mark.parametrize("name", slow_when(list(CHAINS), MIMIC))
 def test_jacobian_dot_rates_and_hessian_are_derivatives_of_j(name):
     chain = CHAINS[name]
     # J (held to differences of FK above) is the oracle; the URDF chains' decimal closed forms of J-dot and
@@ -122,7 +124,7 @@ def test_jacobian_dot_rates_and_hessian_are_derivatives_of_j(name):
 
 
 @pytest.mark.parametrize("frame", [1, 2])
-@pytest.mark.parametrize("name", ["theta=2q", "d=2q+1", "mimic-same-chain"])
+@pytest.mark.parametrize("name", slow_when(["theta=2q", "d=2q+1", "mimic-same-chain"], MIMIC))
 def test_program_forms_in_another_frame_equal_the_closed_ones(name, frame):
     chain = CHAINS[name]
     pairs = [(chain.jacobian(frame=frame, form=f).lambdify() for f in ("program", "closed")),
@@ -135,7 +137,7 @@ def test_program_forms_in_another_frame_equal_the_closed_ones(name, frame):
         np.testing.assert_allclose(pairs[2][0](q), pairs[2][1](q), atol=1e-12)
 
 
-@pytest.mark.parametrize("name", list(CHAINS))
+@pytest.mark.parametrize("name", slow_when(list(CHAINS), MIMIC))
 def test_link_twists_program_equal_the_closed_ones_and_differences_of_fk(name):
     chain = CHAINS[name]
     prog = chain.link_velocities(form="program")
@@ -154,7 +156,7 @@ def test_link_twists_program_equal_the_closed_ones_and_differences_of_fk(name):
         np.testing.assert_allclose(V[:, -1], np.concatenate([Rt @ tip[:3], Rt @ tip[3:]]), atol=FD_ATOL)
 
 
-@pytest.mark.parametrize("name", list(CHAINS))
+@pytest.mark.parametrize("name", slow_when(list(CHAINS), MIMIC))
 def test_statics_program_and_closed_torques_are_j_transpose_f(name):
     chain = CHAINS[name]
     f, n = sp.Matrix(sp.symbols("F_x F_y F_z")), sp.Matrix(sp.symbols("N_x N_y N_z"))
@@ -174,7 +176,7 @@ def test_statics_program_and_closed_torques_are_j_transpose_f(name):
         np.testing.assert_allclose(np.ravel(tau_a(q, w)), expect, atol=FD_ATOL)
 
 
-@pytest.mark.parametrize("name", list(CHAINS))
+@pytest.mark.parametrize("name", slow_when(list(CHAINS), MIMIC))
 def test_inverse_velocity_inverts_the_true_jacobian(name):
     chain = CHAINS[name]
     iv = chain.inverse_velocity(backend="numpy")
@@ -247,7 +249,7 @@ def test_property_program_and_closed_forms_are_finite_differences(chain):
         np.testing.assert_allclose(np.tensordot(qd, Hp(q), axes=1), Jdot, atol=FD_ATOL)
 
 
-@pytest.mark.parametrize("name", ["theta=-q", "d=2q+1", "theta=q/2+pi/3", "mimic-other-branch"])
+@pytest.mark.parametrize("name", slow_when(["theta=-q", "d=2q+1", "theta=q/2+pi/3", "mimic-other-branch"], MIMIC))
 def test_inward_statics_counts_the_coefficient(name):
     chain = CHAINS[name]
     f, n = sp.Matrix(sp.symbols("F_x F_y F_z")), sp.Matrix(sp.symbols("N_x N_y N_z"))

@@ -219,6 +219,7 @@ def test_joint_rates_after_inverse_jacobian_does_not_rederive(derivations, rng):
     assert derivations == [(None, None), (1, None)]
 
 
+@pytest.mark.slow  # a redundant arm's closed form is refused only after it is derived (2 s)
 def test_joint_rates_remember_that_there_is_no_closed_form(derivations, rng):
     """The Panda (7 axes): no square inverse; the least-squares rates, and the refusal is not derived again."""
     arm = robots.panda(numeric=True)
