@@ -195,7 +195,7 @@ def _output(output: str | None, stem: str, fmt: str, source: str | None = None) 
 
 def _derive_euler(args) -> int:
     from .core.coordinates import dot
-    from .report.derivations import euler_derivation
+    from .report.lecture_documents import euler_derivation
     from .spatial.rotations import parse_sequence
 
     if not args.sequence:
@@ -223,7 +223,7 @@ def _derive_euler(args) -> int:
 
 
 def _cmd_derive(args) -> int:
-    from .report.derivations import robot_derivation
+    from .report.lecture_documents import robot_derivation
 
     _check_document_options(args)
     target = args.target or "planar-3r"

@@ -66,7 +66,7 @@ MOVED = {
     "texwidth": ("report.tex_width",),
     "layout": ("report.layout",),
     "document": ("report.document",),
-    "derive": ("report.derivations",),
+    "derive": ("report.lecture_documents",),
     "display": ("report.jupyter",),
     "expressions": ("io.grammar", "io.safe_text"),
     "filetext": ("io.safe_text",),

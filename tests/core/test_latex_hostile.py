@@ -28,7 +28,7 @@ from sympy import cos, sin
 import symkin
 from symkin import Derivation, dot
 from symkin.core.coordinates import Coordinate
-from symkin.report.derivations import dh_table_latex, robot_derivation
+from symkin.report.lecture_documents import dh_table_latex, robot_derivation
 from symkin.core.latex import escape_math, escape_text, latex, name_latex, quantity
 
 pytestmark = pytest.mark.symbolic

@@ -11,7 +11,7 @@ import sympy as sp
 
 import symkin
 from symkin import Derivation, robots
-from symkin.report.derivations import euler_derivation, robot_derivation
+from symkin.report.lecture_documents import euler_derivation, robot_derivation
 
 pytestmark = pytest.mark.symbolic
 

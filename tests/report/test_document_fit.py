@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from symkin import robots
-from symkin.report.derivations import WHAT, euler_derivation, robot_derivation
+from symkin.report.lecture_documents import WHAT, euler_derivation, robot_derivation
 from symkin.core.latex import LectureLatexPrinter
 from symkin.report.tex_width import tex_width
 from support import ROOT

@@ -14,7 +14,7 @@ import sympy as sp
 
 import symkin
 from symkin import Derivation, robots
-from symkin.report.derivations import euler_derivation, robot_derivation
+from symkin.report.lecture_documents import euler_derivation, robot_derivation
 from symkin.report.document import Tex
 from symkin.report.layout import Layout, entry_label
 from symkin.report.tex_width import tex_width

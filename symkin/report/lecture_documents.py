@@ -6,7 +6,7 @@ prints or writes -- from the lower layers; a notebook can call them too.
 Examples
 --------
 >>> from symkin import robots
->>> from symkin.report.derivations import robot_derivation
+>>> from symkin.report.lecture_documents import robot_derivation
 >>> doc = robot_derivation(robots.planar_3r(), "velocities")
 >>> len(doc.equations)
 10
@@ -39,7 +39,7 @@ def dh_table_latex(chain) -> str:
     Examples
     --------
     >>> from symkin import robots
-    >>> from symkin.report.derivations import dh_table_latex
+    >>> from symkin.report.lecture_documents import dh_table_latex
     >>> print(dh_table_latex(robots.planar_2r()).splitlines()[2])
     $i$ & $\alpha_{i-1}$ & $a_{i-1}$ & $d_i$ & $\theta_i$ & joint \\ \hline
     """
@@ -70,7 +70,7 @@ def dh_table_text(chain) -> str:
     Examples
     --------
     >>> from symkin import robots
-    >>> from symkin.report.derivations import dh_table_text
+    >>> from symkin.report.lecture_documents import dh_table_text
     >>> print(dh_table_text(robots.planar_2r()))
     i      alpha_{i-1}  a_{i-1}  d_i  theta_i  joint
     1      0            0        0    theta_1  R
@@ -98,7 +98,7 @@ def dh_table_markdown(chain) -> str:
     Examples
     --------
     >>> from symkin import robots
-    >>> from symkin.report.derivations import dh_table_markdown
+    >>> from symkin.report.lecture_documents import dh_table_markdown
     >>> print(dh_table_markdown(robots.planar_2r()).splitlines()[2])
     | 1 | $0$ | $0$ | $0$ | $\\theta_{1}$ | R |
     """
@@ -123,7 +123,7 @@ def frame_tex(label) -> str:
 
     Examples
     --------
-    >>> from symkin.report.derivations import frame_tex
+    >>> from symkin.report.lecture_documents import frame_tex
     >>> frame_tex(3), frame_tex("Tool")
     ('3', '\\mathrm{Tool}')
     """
@@ -388,7 +388,7 @@ def _math_words(text):
 
     Examples
     --------
-    >>> from symkin.report.derivations import _math_words
+    >>> from symkin.report.lecture_documents import _math_words
     >>> [p if isinstance(p, str) else p.latex for p in _math_words("det J of rows (v_x, omega_z), 6x6")]
     ['', '\\det[J]', ' of rows (', 'v_{x}', ', ', '\\omega_{z}', '), ', '6 \\times 6', '']
     """
@@ -444,7 +444,7 @@ def euler_derivation(seq: str, frame: str = "space", intrinsic: bool = True, ste
 
     Examples
     --------
-    >>> from symkin.report.derivations import euler_derivation
+    >>> from symkin.report.lecture_documents import euler_derivation
     >>> doc = euler_derivation("ZYZ")
     >>> [lhs for lhs, _ in doc.equations][:2]
     ['{}^{A}_{B}[R]', '\\omega^{s}']
