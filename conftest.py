@@ -36,9 +36,9 @@ _from_module = doctest.DocTestFinder._from_module
 
 
 def _from_symkin_module(self, module, obj):
-    """A public class says ``__module__ = "symkin"`` (symkin.lazy.public); its doctests belong to the module
-    that defines it, which it keeps in ``__symkin_path__``."""
-    path = getattr(obj, "__dict__", {}).get("__symkin_path__") if isinstance(obj, type) else None
+    """A public class or function says ``__module__ = "symkin"`` (symkin.lazy.public); its doctests belong to
+    the module that defines it, which it keeps in ``__symkin_path__`` (never to the facade that re-exports it)."""
+    path = getattr(obj, "__dict__", {}).get("__symkin_path__")
     if path is not None and module is not None:
         return path == module.__name__
     return _from_module(self, module, obj)

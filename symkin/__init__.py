@@ -26,7 +26,7 @@ _moved_modules.install()
 #: public name -> the module that defines it
 _NAMES = {
     # core
-    **dict.fromkeys(["Coordinate", "coordinate", "coordinates", "coordinates_of", "dot", "time_derivative"],
+    **dict.fromkeys(["Coordinate", "Rate", "coordinate", "coordinates", "coordinates_of", "dot", "time_derivative"],
                     ".core.coordinates"),
     **dict.fromkeys(["count_ops_cse", "cse", "simplify", "trig_equal", "trig_reduce"], ".core.simplification"),
     **dict.fromkeys(["LectureLatexPrinter", "latex"], ".core.latex"),

@@ -129,7 +129,7 @@ class SerialChain(ChainModel):
         """``J̇``, the time derivative of :meth:`jacobian` (same arguments); see :func:`symkin.kinematics.jacobian_derivatives.jacobian_dot`.
 
         ``form`` as for :meth:`jacobian` (the program form: the last frame's
-        origin, all six rows, :func:`symkin.core.program.jacobian_dot_program`).
+        origin, all six rows, :func:`symkin.kinematics.derivative_programs.jacobian_dot_program`).
 
         Examples
         --------

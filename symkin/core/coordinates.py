@@ -314,4 +314,4 @@ def time_derivative(expr):
     coords = sorted(expr.atoms(Coordinate), key=sp.default_sort_key)
     return sp.Add(*[expr.diff(c) * c.rate for c in coords])
 
-public(Coordinate, coordinate, coordinates, coordinates_of, dot, time_derivative)  # symkin.Coordinate …: reprs and pickles name no internal module
+public(Coordinate, Rate, coordinate, coordinates, coordinates_of, dot, time_derivative)  # symkin.Coordinate …: reprs and pickles name no internal module

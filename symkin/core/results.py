@@ -75,6 +75,11 @@ __all__ = ["MatrixResult", "ArrayResult", "FrameVector", "AngularQuantity"]
 _Plain = sp.ImmutableDenseMatrix
 
 
+def _rebuild(cls, matrix, meta):
+    """What a pickle of symkin 0.1 calls (``symkin.result._rebuild``): kept so that those pickles load."""
+    return cls.make(matrix, **meta)
+
+
 class _Result:
     """What matrix and array results share: pickling with their metadata, ``lambdify``, ``srepr``.
 

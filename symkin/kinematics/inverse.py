@@ -247,7 +247,7 @@ def _inverse(chain, frame, task) -> InverseJacobian:
                                    singular=Jc.singularities(task=names), chain=chain)
 
 
-def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping | None = None):
+def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping | None = None, inverse=None):
     r"""``q̇ = J^{-1} V`` for a desired twist ``V`` (symbols or numbers).
 
     Parameters
@@ -265,6 +265,9 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
         The inverse is :func:`inverse_jacobian`'s, derived on the first
         call and kept in the chain's store (so is the fact that there is
         none): repeated calls at configurations only evaluate it.
+    inverse : callable, optional
+        ``inverse(chain, frame, task)`` instead of :func:`inverse_jacobian`
+        (the closed-form inverse, or a ``ValueError`` where there is none).
 
     Returns
     -------
@@ -289,7 +292,7 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
     symkin.SingularConfigurationError: the configuration is singular: sin(theta_2) = 0  (theta_2 = 0, pi) holds there, so J has no inverse; use InverseVelocity.dls (damped least squares) near it
     """
     try:
-        inv = inverse_jacobian(chain, frame, task)
+        inv = (inverse_jacobian if inverse is None else inverse)(chain, frame, task)
     except DependentRowsError:  # the task's rows are dependent everywhere: no solve of them means anything
         raise
     except ValueError:

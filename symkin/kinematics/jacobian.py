@@ -381,13 +381,16 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
         if not plain:
             raise InputError("the program form is the Jacobian of the last frame's origin, all six rows: "
                              "point, link and task need form='closed'")
+        if simplify != CHAIN and simplify is not chain.simplifier:
+            raise InputError("simplify= shapes closed forms; a program form is not simplified (form='closed')")
         from .program_builders import jacobian_program
 
         k = chain.check_index(frame)
         return store_of(chain).get(("jacobian", "program", k), lambda: jacobian_program(chain, k, progress))
     if simplify != CHAIN and simplify is not chain.simplifier:
         return _closed(chain, frame, point, link, simplify, task)
-    key = result_key("jacobian", frame, None if point is None else as_vector3(point, "point"), link,
+    key = result_key("jacobian", chain.check_index(frame), None if point is None else as_vector3(point, "point"),
+                     None if link is None else chain.check_index(link, "link"),
                      task if task is None or isinstance(task, str) else tuple(task))
     return store_of(chain).get(key, lambda: _closed(chain, frame, point, link, CHAIN, task))
 

@@ -306,7 +306,8 @@ def _derived(what, closed, chain, frame, point, link, task, form, progress):
         make = getattr(derivative_programs, f"{what}_program")
         k = chain.check_index(frame)
         return store_of(chain).get((what, "program", k), lambda: make(chain, k, progress))
-    key = result_key(what, frame, None if point is None else as_vector3(point, "point"), link,
+    key = result_key(what, chain.check_index(frame), None if point is None else as_vector3(point, "point"),
+                     None if link is None else chain.check_index(link, "link"),
                      task if task is None or isinstance(task, str) else tuple(task))
     return store_of(chain).get(key, lambda: closed(chain, frame, point, link, task))
 

@@ -73,7 +73,7 @@ def jacobian_program(chain, frame: int = 0, progress: Callable | None = None,
     rotary joint, ``z_i`` over 0 for a prismatic one (``z_i`` the joint axis
     in {0}, ``o_i`` a point on it). The vector ``ρ_i`` from the axis to the
     tip is built from the tip backwards in the axes of the named rotation
-    ``B`` of the joint's group of parallel axes (see :class:`symkin.kinematics.program_propagation._Walk`), where
+    ``B`` of the joint's group of parallel axes (see :class:`symkin.kinematics.program_propagation.Walk`), where
     the offsets are plain sums of lengths: ``ρ_i = (u_j - u_i) + ρ_j`` from
     the next axis ``j`` in the group, one sparse rotation step between
     groups; the column is ``B (ẑ_B × ρ_i)`` and no offset is rotated into

@@ -234,6 +234,7 @@ def link_velocities(chain, simplify: Callable | str | None = CHAIN, progress: Ca
         closed forms too large to be useful; their program forms
         (``chain.link_velocities(form="program")``,
         ``chain.jacobian(form="program")``) stay linear. ``None``: no limit.
+        (Closed forms only, as is ``simplify``.)
     form : {"closed", "program", "auto"}
         ``"closed"`` (the default): simplified closed forms, one
         :class:`FrameVelocity` per frame; ``"program"``: every link's
@@ -265,11 +266,13 @@ def link_velocities(chain, simplify: Callable | str | None = CHAIN, progress: Ca
     >>> link_velocities(planar_3r(), form="program").shape   # [V; ω] of frames 1 … 4
     (6, 4)
     """
+    own = simplify == CHAIN or simplify is chain.simplifier
     if resolve_form(chain, form) == "program":
+        if not own:
+            raise InputError("simplify= shapes closed forms; a program form is not simplified (form='closed')")
         from .program_builders import velocities_program
 
         return store_of(chain).get(("velocities", "program"), lambda: velocities_program(chain, progress))
-    own = simplify == CHAIN or simplify is chain.simplifier
     if own and max_ops == MAX_OPS:
         return store_of(chain).get(("velocities",), lambda: _outward(chain, chain.simplifier, progress, max_ops))
     return _outward(chain, simplify, progress, max_ops)
@@ -307,6 +310,6 @@ def _outward(chain, simplify, progress, max_ops) -> LinkVelocities:
         entries.append(FrameVelocity(i, w, v, i, chain))
         if progress is not None:
             progress(i, chain.n_frames)
-    return LinkVelocities(chain, entries, None, simplify)
+    return LinkVelocities(chain, entries, None, chain.simplifier if simplify == CHAIN else simplify)
 
 public(FrameVelocity, LinkVelocities, link_velocities)  # symkin.FrameVelocity …: reprs and pickles name no internal module

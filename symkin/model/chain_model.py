@@ -53,7 +53,7 @@ from ..core.simplification import simplify as _simplify
 from ..errors import DHError, FrameIndexError, InputTypeError
 from .dh import dh_link
 from .joints import Prismatic, Revolute, Step, rotation_part, transform, translation_part
-from .store import store_of
+from .store import SLOT, store_of
 from ..lazy import public
 
 __all__ = ["ChainModel"]
@@ -105,6 +105,15 @@ class ChainModel:
         object.__setattr__(self, "parameters", dict(self.parameters))
 
     # -- construction -------------------------------------------------------
+    def __getstate__(self):
+        """The model's fields: its store of derived results is never pickled or copied."""
+        return {k: v for k, v in self.__dict__.items() if k != SLOT}
+
+    def __setstate__(self, state):
+        if "links" in state and "steps" not in state:  # a pickle of symkin 0.1, whose field was ``links``
+            state = {("steps" if k == "links" else k): v for k, v in state.items()}
+        self.__dict__.update(state)
+
     @property
     def links(self) -> tuple:
         """The steps, under the name of symkin 0.1 (``link`` now means the rigid body of frame i)."""

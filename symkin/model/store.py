@@ -1,12 +1,14 @@
-"""The store of derived results: what a chain model has computed, kept beside it and never in it.
+"""The store of derived results: what a chain model has computed, kept with it and never part of it.
 
 A chain model (:class:`symkin.model.chain_model.ChainModel`) holds constants
 only. What is derived from it -- base-frame transforms, link velocities,
 Jacobians in each frame and form, inverses -- is kept in one :class:`Store`
-per model object, looked up by :func:`store_of`. The store is not an
-attribute of the model: a pickle of a chain (or of a result that names its
-chain) holds the model's fields and nothing derived, whatever the chain
-computed before; the store goes away with its model.
+per model object, looked up by :func:`store_of`. The store is not a field of
+the model: it is not compared, copied or pickled (a pickle of a chain, or of
+a result that names its chain, holds the model's fields and nothing derived,
+whatever the chain computed before), and it goes away with its model (the
+model holds its store in one private slot, so the results in it, which name
+the chain, form a cycle the garbage collector frees).
 
 This is Pinocchio's Model / Data split, for symbolic results: the
 algorithms in :mod:`symkin.kinematics` are free functions of the model that
@@ -25,9 +27,8 @@ Examples
 from __future__ import annotations
 
 import threading
-import weakref
 
-__all__ = ["Store", "store_of", "result_key"]
+__all__ = ["Store", "store_of", "result_key", "SLOT"]
 
 
 class Store:
@@ -57,7 +58,7 @@ class Store:
                 except keep_errors as exc:
                     self._results[key] = exc
             found = self._results[key]
-        if isinstance(found, BaseException) and keep_errors and isinstance(found, keep_errors):
+        if isinstance(found, BaseException):  # a kept error is raised again, whoever asks
             raise found.with_traceback(None)
         return found
 
@@ -72,17 +73,18 @@ class Store:
         return f"<Store of {len(self)} derived results>"
 
 
-_STORES: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
-_STORES_LOCK = threading.Lock()
+#: The slot of a model's ``__dict__`` that holds its store (left out of its pickles and copies).
+SLOT = "_derived_store"
+_CREATE = threading.Lock()
 
 
 def store_of(model) -> Store:
     """The :class:`Store` of ``model`` (created empty on first use, dropped with the model)."""
-    try:
-        return _STORES[model]
-    except KeyError:
-        with _STORES_LOCK:
-            return _STORES.setdefault(model, Store())
+    found = model.__dict__.get(SLOT)
+    if found is None:
+        with _CREATE:
+            found = model.__dict__.setdefault(SLOT, Store())  # (a frozen dataclass: written past its __setattr__)
+    return found
 
 
 def result_key(what: str, *args) -> tuple:

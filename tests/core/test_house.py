@@ -21,6 +21,7 @@ import sympy as sp
 import symkin
 from symkin import robots
 from symkin.model.chain_model import ChainModel
+from symkin.model.store import store_of
 from symkin.moved_modules import MOVED
 from support import ROOT
 
@@ -231,3 +232,58 @@ def test_no_joint_type_is_compared_by_name_in_an_algorithm():
             if pattern.search(line) or 'moves == "' in line:
                 hits.append(f"{p.name}:{n}: {line.strip()}")
     assert hits == []
+
+
+def test_a_chain_and_its_store_go_away_together():
+    """The store's results name their chain; the chain holds its store: a cycle the collector frees."""
+    import gc
+    import weakref
+
+    arm = robots.planar_2r()
+    alive = weakref.ref(arm)
+    arm.jacobian(), arm.hessian(), arm.link_velocities()
+    del arm
+    gc.collect()
+    assert alive() is None
+
+
+def test_the_store_is_never_pickled_or_copied():
+    import copy
+
+    arm = robots.planar_2r()
+    arm.jacobian()
+    for other in (pickle.loads(pickle.dumps(arm)), copy.copy(arm), copy.deepcopy(arm)):
+        assert other.steps == arm.steps and len(store_of(other)) == 0
+
+
+def test_pickles_of_symkin_0_1_still_load():
+    """Written by the flat layout (symkin.jacobians.Jacobian, symkin.result._rebuild, a chain's `links` field)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        data = pickle.loads((ROOT / "tests" / "data" / "pickles_0.1" / "results.pkl").read_bytes())
+    assert type(data["jacobian"]) is symkin.Jacobian and data["jacobian"] == robots.planar_2r().jacobian()
+    assert data["chain"].steps == robots.puma560().steps
+    assert data["chain"].jacobian(frame=3).det() == robots.puma560().jacobian(frame=3).det()
+    assert data["velocities"] == robots.planar_2r().link_velocities()[2].v
+
+
+def test_store_keys_are_the_checked_arguments():
+    arm = robots.planar_2r()
+    assert arm.jacobian(frame=-1) is arm.jacobian(frame=3)
+    arm.jacobian(frame=1)
+    for bad in (True, 1.0):
+        with pytest.raises(symkin.FrameIndexError):
+            arm.jacobian(frame=bad)
+
+
+def test_simplify_with_a_program_form_is_refused_not_ignored():
+    arm = robots.planar_2r()
+    with pytest.raises(symkin.InputError, match="program form is not simplified"):
+        symkin.jacobian(arm, simplify=sp.trigsimp, form="program")
+    with pytest.raises(symkin.InputError, match="program form is not simplified"):
+        symkin.link_velocities(arm, simplify=None, form="program")
+
+
+def test_uncached_velocities_know_their_simplifier():
+    vel = symkin.link_velocities(robots.planar_2r(), max_ops=None)   # not the store's: another max_ops
+    assert vel.in_frame(0)[3].omega == robots.planar_2r().link_velocities().in_frame(0)[3].omega
