@@ -218,25 +218,26 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     doc.heading(["Outward propagation, each link in its own frame (eqs. 13", Tex("-", "-"), "16)"],
                 plain="Outward propagation, each link in its own frame (eqs. 13-16)")
     if steps:
-        kinds = set(chain.kinds)
+        turns = any(st.joint.rotates for st in chain.steps)      # which of eqs. 13-16 the chain needs
+        slides = any(st.joint.translates for st in chain.steps)
         doc.paragraph(["The base is at rest, ", Tex(r"{}^{0}\omega_{0} = {}^{0}\mathbf{V}_{0} = \mathbf{0}",
                                                    "^0 omega_0 = ^0 V_0 = 0"),
                        ", and each link's velocities follow from the previous link's, with ",
                        Tex(r"\hat{\mathbf{Z}} = (0,\ 0,\ 1)^{T}", "Z = (0, 0, 1)^T"),
-                       (". Through a rotary joint:" if "R" in kinds else ". Through a prismatic joint:")])
-        if "R" in kinds:
+                       (". Through a rotary joint:" if turns else ". Through a prismatic joint:")])
+        if turns:
             doc.display(Tex(r"{}^{i}\omega_{i} = {}^{i}_{i-1}[R]\,{}^{i-1}\omega_{i-1} + \dot{\theta}_{i}\,"
                             r"\hat{\mathbf{Z}}", "omega_i = R omega_(i-1) + theta_dot_i Z"), ref="13")
             doc.display(Tex(r"{}^{i}\mathbf{V}_{i} = {}^{i}_{i-1}[R]\left({}^{i-1}\mathbf{V}_{i-1} + {}^{i-1}"
                             r"\omega_{i-1} \times {}^{i-1}\mathbf{O}_{i}\right)",
                             "V_i = R (V_(i-1) + omega_(i-1) x O_i)"), ref="14")
-            if "P" in kinds:
+            if slides:
                 doc.paragraph("Through a prismatic joint:")
         if conv == "standard":
             doc.paragraph("In a standard-DH row the joint moves about the previous frame's Z axis and the row's "
                           "constant part follows as one more rigid step; the rotation and origin shown for each "
                           "link are those of its whole step.")
-        if "P" in kinds:
+        if slides:
             doc.display(Tex(r"{}^{i}\omega_{i} = {}^{i}_{i-1}[R]\,{}^{i-1}\omega_{i-1}", "omega_i = R omega_(i-1)"),
                         ref="15")
             doc.display(Tex(r"{}^{i}\mathbf{V}_{i} = {}^{i}_{i-1}[R]\left({}^{i-1}\mathbf{V}_{i-1} + {}^{i-1}"
@@ -245,13 +246,13 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     for e in vel[1:]:
         i = e.frame
         lab, prev = chain.frame_label(i), chain.frame_label(i - 1)
-        kind = chain.steps[i - 1].kind
+        joint = chain.steps[i - 1].joint
         if steps:
-            what_joint = {"R": "rotary joint", "P": "prismatic joint"}.get(kind, "fixed frame")
+            what_joint = "rotary joint" if joint.rotates else "prismatic joint" if joint.translates else "fixed frame"
             doc.paragraph([f"Link {i}" if lab == str(i) else "Frame ", *([] if lab == str(i) else [_frame(chain, i)]),
                            f" ({what_joint}", *([", ", Tex(pr.doprint(chain.coordinates[_joint_index(chain, i)]),
                                                            str(chain.coordinates[_joint_index(chain, i)]))]
-                                                if kind in ("R", "P") else []), "):"])
+                                                if joint.variable is not None else []), "):"])
             doc.equation(quantity("R", prev, lab), chain.rotation(i, i - 1).T)
             doc.equation(quantity("O", lab, prev), chain.origin(i, i - 1), entries="xyz")
         doc.equation(quantity("omega", lab), e.omega, ref=_ref(chain, i, "omega"), entries="xyz")
@@ -295,7 +296,7 @@ def _program_sections(doc, chain, what, j, progress):
 
 def _joint_index(chain, i):
     """The index in ``chain.coordinates`` of frame ``i``'s joint variable."""
-    k = sum(1 for link in chain.steps[:i - 1] if link.kind in ("R", "P"))
+    k = sum(1 for link in chain.steps[:i - 1] if link.joint.variable is not None)
     return min(k, len(chain.coordinates) - 1)
 
 
@@ -413,10 +414,10 @@ def _commas(exprs):
 
 
 def _ref(chain, i, which):
-    kind = chain.steps[i - 1].kind
-    if kind == "R":
+    joint = chain.steps[i - 1].joint
+    if joint.rotates:
         return "13" if which == "omega" else "14"
-    if kind == "P":
+    if joint.translates:
         return "15" if which == "omega" else "16"
     return None
 
