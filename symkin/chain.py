@@ -41,7 +41,7 @@ from .model.joints import Fixed, Joint, Link, Prismatic, Revolute, Step, transfo
 __all__ = ["SerialChain", "Joint", "Revolute", "Prismatic", "Fixed", "Step", "Link", "transform", "DH_KEYS"]
 
 
-@dataclass(frozen=True, eq=False, repr=False)   # the model's fields, eq and repr
+@dataclass(frozen=True, eq=False, repr=False, init=False)   # the model's fields, __init__, eq and repr
 class SerialChain(ChainModel):
     """An open kinematic chain of links, frames {0} … {N}: the model and its derivations.
 

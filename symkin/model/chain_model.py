@@ -59,7 +59,7 @@ from ..lazy import public
 __all__ = ["ChainModel"]
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, init=False)
 class ChainModel:
     """The model of an open kinematic chain: its steps and constants, frames {0} … {N}.
 
@@ -90,6 +90,20 @@ class ChainModel:
     name: str = "chain"
     parameters: Mapping = field(default_factory=dict)
     simplifier: object = field(default=_simplify, repr=False)
+
+    def __init__(self, steps=None, name: str = "chain", parameters: Mapping | None = None, simplifier=_simplify,
+                 *, links=None):
+        if links is not None:  # symkin 0.1's keyword
+            if steps is not None:
+                raise DHError("give the steps once: steps= (or links=, its old name), not both")
+            steps = links
+        if steps is None:
+            raise DHError("a chain needs its steps (a tuple of Step)")
+        object.__setattr__(self, "steps", steps)
+        object.__setattr__(self, "name", name)
+        object.__setattr__(self, "parameters", {} if parameters is None else parameters)
+        object.__setattr__(self, "simplifier", simplifier)
+        self.__post_init__()
 
     def __post_init__(self):
         object.__setattr__(self, "steps", tuple(self.steps))

@@ -287,3 +287,14 @@ def test_simplify_with_a_program_form_is_refused_not_ignored():
 def test_uncached_velocities_know_their_simplifier():
     vel = symkin.link_velocities(robots.planar_2r(), max_ops=None)   # not the store's: another max_ops
     assert vel.in_frame(0)[3].omega == robots.planar_2r().link_velocities().in_frame(0)[3].omega
+
+
+def test_step_and_steps_keep_their_old_names():
+    from symkin.model.joints import Link, Step
+
+    arm = robots.planar_2r()
+    assert Link is Step and arm.links is arm.steps
+    again = symkin.SerialChain(links=arm.steps, name="again")          # symkin 0.1's keyword
+    assert again.jacobian().det() == arm.jacobian().det()
+    with pytest.raises(symkin.DHError, match="not both"):
+        symkin.SerialChain(arm.steps, links=arm.steps)
