@@ -7,7 +7,7 @@ from ..lazy import attach
 __getattr__, __dir__, __all__ = attach(__name__, {
     "Coordinate": ".coordinates", "Rate": ".coordinates", "coordinates": ".coordinates",
     "coordinate": ".coordinates", "dot": ".coordinates", "time_derivative": ".coordinates",
-    "coordinates_of": ".coordinates", "trig_reduce": ".simplification",
+    "coordinates_of": ".coordinates", "rate_coefficients": ".coordinates", "trig_reduce": ".simplification",
     "trig_reduce_matrix": ".simplification", "simplify": ".simplification",
     "simplify_with": ".simplification", "CHAIN": ".simplification", "is_trig_zero": ".simplification",
     "trig_equal": ".simplification", "cse": ".simplification", "count_ops_cse": ".simplification",

@@ -52,6 +52,7 @@ __all__ = [
     "dot",
     "time_derivative",
     "coordinates_of",
+    "rate_coefficients",
 ]
 
 _LATEX_ACCENTS = {1: r"\dot{%s}", 2: r"\ddot{%s}", 3: r"\dddot{%s}", 4: r"\ddddot{%s}"}
@@ -313,5 +314,38 @@ def time_derivative(expr):
     expr = sp.sympify(expr)
     coords = sorted(expr.atoms(Coordinate), key=sp.default_sort_key)
     return sp.Add(*[expr.diff(c) * c.rate for c in coords])
+
+
+def rate_coefficients(vec, rates):
+    """Matrix of the coefficients of each rate in a vector linear in rates (a Jacobian's rows, eqs. 17-18).
+
+    Own-frame velocities come grouped by rates, so ``collect`` reads the
+    coefficients without expanding; anything else falls back to expansion.
+
+    Examples
+    --------
+    >>> t1, t2 = coordinates("theta_1 theta_2")
+    >>> rate_coefficients(sp.Matrix([2 * t1.rate + sp.cos(t2) * t2.rate, 0]), (t1.rate, t2.rate))
+    Matrix([
+    [2, cos(theta_2)],
+    [0,            0]])
+    """
+    rates = list(rates)
+    rate_set = set(rates)
+    rows = []
+    for e in vec:
+        d = sp.collect(e, rates, evaluate=False) if e != 0 else {}
+        if any(k not in rate_set and k != 1 for k in d) or sp.sympify(d.get(sp.S.One, 0)).has(*rates) \
+                or any(c.has(*rates) for c in d.values()):
+            ex = sp.expand(e)
+            rows.append([ex.coeff(r) for r in rates])
+            if sp.expand(ex - sum(ex.coeff(r) * r for r in rates)) != 0:
+                raise InputError(f"velocity component is not linear in the joint rates: {e}")
+            continue
+        if d.get(sp.S.One, 0) != 0:
+            raise InputError(f"velocity component has a part without joint rates: {d[sp.S.One]}")
+        rows.append([d.get(r, sp.S.Zero) for r in rates])
+    return sp.Matrix(rows)
+
 
 public(Coordinate, Rate, coordinate, coordinates, coordinates_of, dot, time_derivative)  # symkin.Coordinate …: reprs and pickles name no internal module

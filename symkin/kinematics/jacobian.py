@@ -58,6 +58,7 @@ from functools import partial
 import sympy as sp
 
 from ..errors import DependentRowsError, InputError, InputTypeError
+from ..core.coordinates import rate_coefficients
 from ..core.results import FrameVector, MatrixResult
 from ..spatial.rotations import as_vector3
 from ..core.simplification import CHAIN, matmul, simplify_with
@@ -289,30 +290,6 @@ class Jacobian(MatrixResult):
                 f"task: {describe_rows(self.task)}")
 
 
-def _coefficients(vec, rates):
-    """Matrix of the coefficients of each rate in a 3-vector linear in rates.
-
-    Own-frame velocities come grouped by rates, so ``collect`` reads the
-    coefficients without expanding; anything else falls back to expansion.
-    """
-    rates = list(rates)
-    rate_set = set(rates)
-    rows = []
-    for e in vec:
-        d = sp.collect(e, rates, evaluate=False) if e != 0 else {}
-        if any(k not in rate_set and k != 1 for k in d) or sp.sympify(d.get(sp.S.One, 0)).has(*rates) \
-                or any(c.has(*rates) for c in d.values()):
-            ex = sp.expand(e)
-            rows.append([ex.coeff(r) for r in rates])
-            if sp.expand(ex - sum(ex.coeff(r) * r for r in rates)) != 0:
-                raise InputError(f"velocity component is not linear in the joint rates: {e}")
-            continue
-        if d.get(sp.S.One, 0) != 0:
-            raise InputError(f"velocity component has a part without joint rates: {d[sp.S.One]}")
-        rows.append([d.get(r, sp.S.Zero) for r in rates])
-    return sp.Matrix(rows)
-
-
 def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplify=CHAIN,
              task=None, form: str = "closed", progress=None):
     r"""Geometric Jacobian ``[V; ω] = J q̇`` of a point fixed in a link.
@@ -405,8 +382,8 @@ def _closed(chain, frame, point, link, simplify, task) -> Jacobian:
     rates = chain.rates
     simp = partial(simplify_with, chain.simplifier if simplify == CHAIN else simplify)
     v = vel.v + vel.omega.cross(p) if point is not None else vel.v
-    Jv = _coefficients(v, rates)
-    Jw = _coefficients(vel.omega, rates)
+    Jv = rate_coefficients(v, rates)
+    Jw = rate_coefficients(vel.omega, rates)
     if j != N:
         R = chain.rotation(N, j)
         Jv, Jw = matmul(R, Jv), matmul(R, Jw)
