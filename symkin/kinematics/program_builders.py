@@ -4,17 +4,8 @@ Each walks the chain once (:mod:`symkin.kinematics.program_propagation`)
 and names what it computes, link by link; see :mod:`symkin.core.program`
 for the form itself.
 
-Examples
---------
->>> from symkin import robots
->>> from symkin.kinematics.program_builders import jacobian_program
->>> p = jacobian_program(robots.planar_2r())
->>> p.shape, p.form, [str(s) for s, _ in p.assignments]
-((6, 2), 'program', ['c_1', 's_1', 'h_1', 'c_12', 's_12', 'rho_2_x', 'rho_2_y', 'rho_1_x', 'rho_1_y'])
->>> p.assignments[5:]                 # from each axis to the tip, summed from the tip backwards
-((rho_2_x, c_12*l_2), (rho_2_y, l_2*s_12), (rho_1_x, c_1*l_1 + rho_2_x), (rho_1_y, l_1*s_1 + rho_2_y))
->>> p.outputs[:, 0].T                 # column 1: z_1 x rho_1 over z_1
-Matrix([[-rho_1_y, rho_1_x, 0, 0, 0, 1]])
+The form itself, with a worked planar-2R example, is described in
+:mod:`symkin.core.program`.
 
 References
 ----------
