@@ -1,11 +1,8 @@
 r"""Program builders: forward kinematics, Jacobian, twist, statics and link velocities as :class:`symkin.Program` values.
 
 Each walks the chain once (:mod:`symkin.kinematics.program_propagation`)
-and names what it computes, link by link; see :mod:`symkin.core.program`
-for the form itself.
-
-The form itself, with a worked planar-2R example, is described in
-:mod:`symkin.core.program`.
+and names what it computes, link by link; the form itself, with a worked
+planar-2R example, is described in :mod:`symkin.core.program`.
 
 References
 ----------
