@@ -259,7 +259,7 @@ class NumericFunction:
             raise ShapeError(f"argument shapes do not broadcast ({shapes})") from None
         return np.concatenate([np.broadcast_to(p, S + p.shape[-1:]) for p in pieces], axis=-1)
 
-    def _check_out(self, out, S, values):
+    def _check_out(self, out, S, x):
         want = S + self.shape
         if not isinstance(out, np.ndarray) or out.dtype != np.float64 or out.shape != want:
             got = f"{out.dtype} array of shape {out.shape}" if isinstance(out, np.ndarray) else type(out).__name__
@@ -268,10 +268,11 @@ class NumericFunction:
             raise ShapeError("out must be C-contiguous")
         if not out.flags.writeable:
             raise ShapeError("out must be writable")
-        for v in values:
-            if v.__class__ is np.ndarray and np.may_share_memory(out, v) and np.shares_memory(out, v):
-                raise ShapeError("out must not share memory with the input (results would overwrite inputs "
-                                 "still to be read); pass a separate array")
+        # the array the kernel reads, whatever came in (an ndarray subclass, a memoryview, an np.memmap
+        # are read in place, not copied): results must not overwrite inputs still to be read
+        if np.may_share_memory(out, x) and np.shares_memory(out, x):
+            raise ShapeError("out must not share memory with the input (results would overwrite inputs "
+                             "still to be read); pass a separate array")
         return out
 
     def _single(self, x):
@@ -305,7 +306,7 @@ class NumericFunction:
                     out = np.empty(self.shape)
                 elif not (out.__class__ is np.ndarray and out.shape == self.shape and out.dtype is _F64
                           and out.flags.c_contiguous and out.flags.behaved) or np.may_share_memory(out, x):
-                    self._check_out(out, (), values)  # raises, unless only the quick overlap test was unsure
+                    self._check_out(out, (), x)  # raises, unless only the quick overlap test was unsure
                 if not (x.flags.c_contiguous and x.flags.aligned):
                     x = np.require(x, _F64, "CA")  # e.g. a column Q[:, i] of a (6, N) batch
                 self._kernel(x, out)
@@ -319,7 +320,7 @@ class NumericFunction:
             x = self._pack(values)
             S = x.shape[:-1]
         if out is not None:
-            self._check_out(out, S, values)
+            self._check_out(out, S, x)
         if self.backend == "c":
             x = np.require(x, _F64, "CA")
             if out is None:

@@ -100,6 +100,34 @@ def test_one_configuration_from_a_non_contiguous_column(backend, puma, rng):
     assert np.allclose(f(Q[:, 0]), exact, atol=EXACT_TOL)
 
 
+class _Tagged(np.ndarray):
+    """An ndarray subclass, as units or xarray-like libraries make them: a view, never a copy."""
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_out_overlapping_an_input_that_is_not_a_plain_ndarray_is_refused(backend, tmp_path):
+    """Issue 24.5: a subclass view, a memoryview and an np.memmap are read in place by the kernel; an out=
+    over the same memory gave wrong numbers (max error 1.99 on the PUMA Jacobian) instead of an error."""
+    arm = robots.puma560(numeric=True)
+    f = arm.jacobian().lambdify(backend=backend)
+    n = 8
+    Q = np.random.default_rng(24).uniform(-2, 2, (n, 6))
+    want = f(Q.copy())
+    mm = np.memmap(tmp_path / "buf.f64", dtype=np.float64, mode="w+", shape=(n * 6 + n * 36,))
+    plain = np.zeros(n * 6 + n * 36)
+    for buf, wrap in ((plain, lambda a: a.view(_Tagged)), (plain, memoryview), (mm, lambda a: a)):
+        buf[:n * 6] = Q.ravel()
+        q_in = wrap(buf[:n * 6].reshape(n, 6))
+        for out in (buf[3:3 + n * 36].reshape(n, 6, 6), buf[:n * 36].reshape(n, 6, 6)):  # shifted, and in place
+            before = np.array(buf)
+            with pytest.raises(ShapeError, match="share memory with the input"):
+                f(q_in, out=out)
+            assert np.array_equal(np.asarray(buf), before)            # refused before anything is written
+        got = f(q_in, out=buf[n * 6:].reshape(n, 6, 6))             # disjoint parts of one buffer are fine
+        np.testing.assert_allclose(got, want, atol=EXACT_TOL)
+        np.testing.assert_allclose(f(wrap(buf[:6])), want[0], atol=EXACT_TOL)   # one configuration
+
+
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_out_overlapping_the_input_is_refused(backend):
     x, = coordinates("x")
