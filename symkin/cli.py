@@ -46,6 +46,7 @@ import sys
 import sympy as sp
 
 from .errors import SymkinError
+from .output import printable
 from .version import __version__
 
 _EULER_NAMES = ("alpha", "beta", "gamma")
@@ -110,7 +111,7 @@ class _Progress:
 
     def __call__(self, i: int, n: int) -> None:
         if self.enabled:
-            sys.stderr.write(f"\rsymkin: {self.label}: frame {i}/{n}")
+            sys.stderr.write("\r" + printable(f"symkin: {self.label}: frame {i}/{n}"))
             if i == n:
                 sys.stderr.write("\n")
             sys.stderr.flush()
@@ -165,7 +166,7 @@ def _emit(doc, fmt: str, output: str | None, args=None) -> None:
         opts = _latex_options(args) if args is not None else {}
         if output:
             doc.write(output, **opts)
-            sys.stderr.write(f"symkin: wrote {output}\n")
+            sys.stderr.write(printable(f"symkin: wrote {output}") + "\n")
         else:
             sys.stdout.write(doc.to_latex(**opts))
         return
@@ -322,8 +323,8 @@ def _report_snapped(chain, path) -> None:
     if snapped:
         shown = ", ".join(f"{s.joint} {s.field} {s.given} -> {sp.sstr(s.exact)}" for s in snapped[:4])
         more = f" and {len(snapped) - 4} more" if len(snapped) > 4 else ""
-        sys.stderr.write(f"symkin: took {len(snapped)} decimal value(s) of {path} as exact: {shown}{more} "
-                         "(--no-snap reads them as written)\n")
+        sys.stderr.write(printable(f"symkin: took {len(snapped)} decimal value(s) of {path} as exact: {shown}{more} "
+                                   "(--no-snap reads them as written)") + "\n")
 
 
 def _load_unreported(path: str, tip: str | None, snap: bool):
@@ -408,12 +409,12 @@ def _write_code(name, args, expr, params, fmt, output):
 
 def _write_or_print(text, output):
     if not output:
-        sys.stdout.write(text)
+        sys.stdout.write(printable(text))   # a terminal acts on control characters from names: shown escaped
         return
     from .output import write_text
 
     write_text(output, text)
-    sys.stderr.write(f"symkin: wrote {output}\n")
+    sys.stderr.write(printable(f"symkin: wrote {output}") + "\n")
 
 
 def _cmd_robots(args) -> int:
@@ -448,7 +449,7 @@ class _Parser(argparse.ArgumentParser):
 def _line(exc) -> str:
     """An exception's message on one line (a KeyError's without its quotes)."""
     msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
-    return " ".join(str(msg).split()) or type(exc).__name__
+    return printable(" ".join(str(msg).split()) or type(exc).__name__)
 
 
 def _parser() -> argparse.ArgumentParser:

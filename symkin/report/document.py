@@ -33,7 +33,7 @@ from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
-from ..output import write_text
+from ..output import printable, write_text
 from .layout import Layout, Row
 from ..core.latex import LectureLatexPrinter, as_printable, escape_text
 from .tex_width import tex_width
@@ -418,7 +418,7 @@ class Derivation:
                        for p in parts)
 
     def to_text(self) -> str:
-        """Plain-text rendering for a terminal."""
+        """Plain-text rendering for a terminal (control characters from names shown escaped)."""
         out = [self.title, "=" * len(self.title)]
         for b in self._blocks:
             if isinstance(b, _Display):
@@ -439,7 +439,7 @@ class Derivation:
                 if e.ref:
                     line += f"   (eq. {e.ref})"
                 out.append(line)
-        return "\n".join(out)
+        return printable("\n".join(out))
 
     def _repr_markdown_(self) -> str:
         """Jupyter: headings, text and equations in the lecture notation (MathJax)."""

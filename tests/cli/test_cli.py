@@ -220,3 +220,34 @@ def test_form_program_writes_code_for_a_long_chain(tmp_path):
     assert "rho_" in src and "def snake20_jacobian(" in src  # the program's named intermediates as statements
     closed = run("derive", "planar-3r", "--what", "jacobian", "--form", "program")
     assert closed.returncode == 0 and "program form" in closed.stdout
+
+
+def _acts_on_a_terminal(text):
+    """Characters a terminal would act on (C0 and C1 controls but newline and tab, bidi and other format
+    characters, line and paragraph separators)."""
+    import unicodedata
+
+    return sorted({hex(ord(c)) for c in text
+                   if c not in "\n\t" and unicodedata.category(c) in ("Cc", "Cf", "Zl", "Zp")})
+
+
+def test_control_sequences_from_names_never_reach_the_terminal(tmp_path):
+    """Issue 24.7: a TOML name that sets the window title and clears the screen, URDF names with C1 controls
+    and a bidi override were written raw by --format text; they are shown escaped, as errors show them."""
+    hostile = "\u001b]0;pwned\u0007\u001b[2J\u202e"
+    toml = tmp_path / "arm.toml"
+    toml.write_text('name = "arm\\u001b]0;pwned\\u0007\\u001b[2J\\u202e"\nvariables = ["q_1"]\n\n'
+                    '[[rows]]\ntheta = "q_1"\n\n[[rows]]\na = "1"\nname = "Tool"\n', encoding="utf-8")
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text('<robot name="r&#x9b;2J&#x202e;x&#x85;"><link name="base"/><link name="l&#x9b;1"/>'
+                    '<joint name="j&#x9b;1" type="revolute"><parent link="base"/><child link="l&#x9b;1"/>'
+                    '<origin xyz="0.3 0 0"/><axis xyz="0 0 1"/><limit effort="1" velocity="1" lower="-1" upper="1"/>'
+                    '</joint></robot>', encoding="utf-8")
+    for path in (toml, urdf):
+        for what in ("velocities", "jacobian", "fk"):
+            p = run("derive", str(path), "--what", what, "--format", "text", *(["--steps"] if what == "velocities" else []))
+            assert p.returncode == 0, p.stderr
+            assert _acts_on_a_terminal(p.stdout) == [] and _acts_on_a_terminal(p.stderr) == [], (path.name, what)
+    p = run("derive", str(toml), "--format", "text")
+    assert "\\x1b]0;pwned\\x07\\x1b[2J\\u202e" in p.stdout       # shown, escaped, as in an error message
+    assert hostile not in p.stdout
