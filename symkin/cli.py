@@ -227,6 +227,8 @@ def _cmd_derive(args) -> int:
     from .report.lecture_documents import robot_derivation
 
     _check_document_options(args)
+    if args.target is not None and not args.target.strip():
+        raise _Usage("the robot name is empty: give a catalogue name (symkin robots lists them) or a robot file")
     target = args.target or "planar-3r"
     if target == "euler":
         return _derive_euler(args)
@@ -514,6 +516,10 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``symkin`` command; returns the exit code."""
+    if sys.stdout is None:  # started with its standard output closed (``symkin demo >&-``)
+        if sys.stderr is not None:
+            sys.stderr.write("symkin: error: standard output is closed: nothing can be printed\n")
+        return 1
     parser = _parser()
     try:
         args = parser.parse_args(argv)

@@ -19,6 +19,7 @@ Examples
 from __future__ import annotations
 
 import os
+import stat
 import tomllib
 
 from .grammar import MAX_FILE_BYTES, RobotFileError, check_name, show_text
@@ -89,12 +90,25 @@ def read_text(source) -> str:
             raise RobotFileError("robot file is not UTF-8 text") from None
     if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source and os.path.exists(source)):
         path = os.fspath(source)
-        size = os.path.getsize(path)
-        if size > MAX_FILE_BYTES:
-            raise RobotFileError(f"{path}: {size} bytes, larger than the {MAX_FILE_BYTES}-byte limit")
+        # opened without blocking (a FIFO or a device would wait forever for a writer) and checked on the
+        # descriptor itself: only a regular file is read
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
         try:
-            with open(path, "rb") as fh:
-                return fh.read(MAX_FILE_BYTES + 1).decode("utf-8")
+            st = os.fstat(fd)
+        except OSError:
+            os.close(fd)
+            raise
+        if not stat.S_ISREG(st.st_mode):
+            os.close(fd)
+            raise RobotFileError(f"{path}: not a regular file (a directory, FIFO or device), so not a robot file")
+        with os.fdopen(fd, "rb") as fh:
+            if st.st_size > MAX_FILE_BYTES:
+                raise RobotFileError(f"{path}: {st.st_size} bytes, larger than the {MAX_FILE_BYTES}-byte limit")
+            data = fh.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise RobotFileError(f"{path}: larger than the {MAX_FILE_BYTES}-byte limit")
+        try:
+            return data.decode("utf-8")
         except UnicodeDecodeError:
             raise RobotFileError(f"{path}: not UTF-8 text") from None
     if isinstance(source, str):

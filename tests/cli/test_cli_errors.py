@@ -363,3 +363,34 @@ def test_c_to_stdout_has_both_files():
     p = run("derive", "planar-2r", "--what", "fk", "--format", "c")
     assert p.returncode == 0, p.stderr
     assert "/* ---- planar_2r_fk.h ---- */" in p.stdout and "void planar_2r_fk(const double *in, double *out)" in p.stdout
+
+
+def test_an_empty_robot_name_is_a_usage_error_not_the_default_robot():
+    """Issue 24.10: ``symkin derive ""`` derived planar-3r without a word."""
+    for name in ("", "   "):
+        p = subprocess.run([sys.executable, "-m", "symkin", "derive", name], capture_output=True, text=True,
+                           timeout=120)
+        assert p.returncode == 2 and p.stdout == ""
+        assert "the robot name is empty" in p.stderr
+
+
+def test_a_fifo_given_as_a_robot_file_is_refused_at_once(tmp_path):
+    """Issue 24.10: a FIFO named like a URDF blocked forever waiting for a writer."""
+    fifo = tmp_path / "arm.urdf"
+    os.mkfifo(fifo)
+    p = subprocess.run([sys.executable, "-m", "symkin", "derive", str(fifo)], capture_output=True, text=True,
+                       timeout=60)
+    assert p.returncode == 1
+    assert "not a regular file" in p.stderr
+    from symkin.io.safe_text import read_text
+
+    with pytest.raises(symkin.RobotFileError, match="not a regular file"):
+        read_text(tmp_path)                                   # a directory, too
+
+
+def test_a_closed_standard_output_is_one_clear_line():
+    """Issue 24.10: with stdout closed the error was an AttributeError."""
+    p = subprocess.run(["bash", "-c", f"'{sys.executable}' -m symkin demo >&-"], capture_output=True, text=True,
+                       timeout=120)
+    assert p.returncode == 1
+    assert p.stderr.strip() == "symkin: error: standard output is closed: nothing can be printed"
