@@ -42,10 +42,10 @@ test: $(STAMP_TEST)
 	$(BIN)/lint-imports
 	$(BIN)/python -m pytest
 
-# The symbolic and numeric tiers without the slow tests (see conftest.py).
+# The symbolic and numeric tiers without the slow tests (see conftest.py), on every core (pytest-xdist).
 test-fast: $(STAMP_TEST)
 	$(BIN)/lint-imports
-	$(BIN)/python -m pytest -m "not slow"
+	$(BIN)/python -m pytest -m "not slow" -n auto
 
 notebooks: $(STAMP_NOTEBOOKS)
 	$(BIN)/jupyter lab notebooks/
