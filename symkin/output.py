@@ -60,5 +60,5 @@ def printable(text: str) -> str:
         if ch in _KEEP or unicodedata.category(ch) not in ("Cc", "Cf", "Zl", "Zp", "Co", "Cs", "Cn"):
             out.append(ch)
         else:
-            out.append(repr(ch)[1:-1] if ch.isascii() or unicodedata.category(ch) == "Cc" else f"\\u{ord(ch):04x}")
+            out.append(repr(ch)[1:-1])   # repr escapes exactly these (none of them is printable)
     return "".join(out)
