@@ -14,14 +14,24 @@ directory (``$SYMKIN_CACHE``, else ``$XDG_CACHE_HOME/symkin`` or
 
 Nothing is imported unless the file's SHA-256 matches its record: a missing
 record, a truncated or empty file or a foreign file under the expected name
-is rebuilt, never loaded. Builds happen in a private temporary directory
-inside the cache directory and reach their final name by ``os.link`` (which
-never replaces a file) or ``os.replace`` to a fresh name, and records by
+is rebuilt, never loaded. No path is looked up twice: the directory is
+opened once without following a symbolic link, its owner and mode are
+checked on that open descriptor, and every record and module is opened
+relative to it (``dir_fd``, ``O_NOFOLLOW``); the bytes that are hashed are
+read from the module's open descriptor, and exactly that open file is loaded
+(through ``/proc/self/fd``, or a private copy where there is no ``/proc``).
+Swapping the directory or a file for a link to someone else's, at any
+moment, therefore gives a refusal or this user's own module, never theirs.
+Builds happen in a private temporary directory; the result is written into
+the cache under a temporary name and reaches its final name by ``os.link``
+(which never replaces a file) or a rename to a fresh name, and records by
 ``os.replace``, so any number of processes and threads may build the same
-module at once, whatever filesystem the cache is on. The directory is
-created owner-only (``0o700``); one writable by group or others, or owned by
-another user, is refused, since whoever can write there could replace the
-code that runs.
+module at once, whatever filesystem the cache is on. The directory, and
+every missing parent, is created owner-only (``0o700``, whatever the
+umask); one writable by group or others, owned by another user or itself a
+symbolic link is refused, since whoever can write there could replace the
+code that runs. Build directories and temporary files left by a killed
+process are removed when they are an hour old.
 
 Examples
 --------
@@ -225,6 +235,72 @@ def _default_cache() -> str:
         os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "symkin")
 
 
+_NOFOLLOW = getattr(os, "O_NOFOLLOW", 0)
+_CLOEXEC = getattr(os, "O_CLOEXEC", 0)
+_DIRECTORY = getattr(os, "O_DIRECTORY", 0)
+_BINARY = getattr(os, "O_BINARY", 0)
+#: Seconds after which a build directory or temporary file in the cache is
+#: taken to be left by a killed process and removed.
+STALE_SECONDS = 3600
+
+
+def _make_private_dirs(d: str):
+    """Create ``d`` and every missing parent with mode 0o700, whatever the umask."""
+    missing = []
+    head = d
+    while head and not os.path.lexists(head):
+        missing.append(head)
+        parent = os.path.dirname(head)
+        if parent == head:
+            break
+        head = parent
+    for p in reversed(missing):
+        try:
+            os.mkdir(p, 0o700)  # the umask can only take bits away from 0o700
+        except FileExistsError:
+            pass
+
+
+def _open_cache(path=None) -> tuple[str, int]:
+    """The cache directory's absolute path and an open descriptor of it, checked on the descriptor."""
+    d = os.path.abspath(os.path.expanduser(os.fspath(path if path is not None else _default_cache())))
+    try:
+        _make_private_dirs(d)
+        fd = os.open(d, os.O_RDONLY | _DIRECTORY | _NOFOLLOW | _CLOEXEC)
+    except OSError as exc:
+        if os.path.islink(d):
+            raise CompileError(f"the C cache directory {d!r} is a symbolic link, which could be re-pointed to "
+                               f"someone else's code at any moment; set SYMKIN_CACHE to the directory itself"
+                               ) from None
+        if os.path.lexists(d) and not os.path.isdir(d):
+            raise CompileError(f"the C cache path {d!r} is not a directory; set SYMKIN_CACHE to a directory"
+                               ) from None
+        raise CompileError(f"cannot create the C cache directory {_short(d)!r}: {exc.strerror or exc}; "
+                           f"set SYMKIN_CACHE to a directory of your own, or {_NO_C}") from None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISDIR(st.st_mode):
+            raise CompileError(f"the C cache path {d!r} is not a directory; set SYMKIN_CACHE to a directory")
+        uid = os.geteuid() if hasattr(os, "geteuid") else None
+        if uid is not None and st.st_uid != uid:
+            raise CompileError(f"the C cache directory {d!r} belongs to uid {st.st_uid}, not to you (uid {uid}), "
+                               f"who could replace the code it holds; set SYMKIN_CACHE to a directory of your own")
+        if st.st_mode & 0o022:
+            who = " and ".join(w for w, bit in (("group", 0o020), ("others", 0o002)) if st.st_mode & bit)
+            raise CompileError(f"the C cache directory {d!r} is writable by {who} (mode "
+                               f"{oct(st.st_mode & 0o7777)}), who could replace the code it holds; fix: "
+                               f"chmod go-w {d!r}, or set SYMKIN_CACHE to a private directory")
+    except BaseException:
+        os.close(fd)
+        raise
+    return d, fd
+
+
+def _short(d: str, limit: int = 160) -> str:
+    """A path cut in the middle for a message (a 4000-character path would hide the message)."""
+    return d if len(d) <= limit else d[:limit // 2] + "..." + d[-limit // 2:]
+
+
 def cache_dir(path=None) -> str:
     """The C backend's cache directory, created owner-only and checked.
 
@@ -237,16 +313,23 @@ def cache_dir(path=None) -> str:
     Returns
     -------
     str
-        Its absolute path. A missing directory is created with mode
-        ``0o700``; an existing one is used as it is if it is safe.
+        Its absolute path. A missing directory, and every missing parent, is
+        created with mode ``0o700`` (whatever the umask); an existing one is
+        used as it is if it is safe.
 
     Raises
     ------
     CompileError
-        If the directory cannot be created, is not a directory, belongs to
-        another user or is writable by its group or by others (anyone who
-        can write there could replace the compiled code that runs). The
-        message names the directory and the fix.
+        If the directory cannot be created, is not a directory, is a
+        symbolic link, belongs to another user or is writable by its group
+        or by others (anyone who can write there could replace the compiled
+        code that runs). The message names the directory and the fix.
+
+    Notes
+    -----
+    The check is made on the open directory, not on its name; the builds
+    (:func:`load_extension`) work from that open descriptor, so a directory
+    swapped after the check is never used.
 
     Examples
     --------
@@ -261,24 +344,8 @@ def cache_dir(path=None) -> str:
     ...
     symkin.CompileError: the C cache directory '...cache' is writable by group and others (mode 0o777)...chmod go-w ...
     """
-    d = os.path.abspath(os.path.expanduser(os.fspath(path if path is not None else _default_cache())))
-    try:
-        os.makedirs(d, mode=0o700, exist_ok=True)
-        st = os.stat(d)
-    except OSError as exc:
-        raise CompileError(f"cannot create the C cache directory {d!r}: {exc.strerror or exc}; "
-                           f"set SYMKIN_CACHE to a directory of your own, or {_NO_C}") from None
-    if not stat.S_ISDIR(st.st_mode):
-        raise CompileError(f"the C cache path {d!r} is not a directory; set SYMKIN_CACHE to a directory")
-    uid = os.geteuid() if hasattr(os, "geteuid") else None
-    if uid is not None and st.st_uid != uid:
-        raise CompileError(f"the C cache directory {d!r} belongs to uid {st.st_uid}, not to you (uid {uid}), "
-                           f"who could replace the code it holds; set SYMKIN_CACHE to a directory of your own")
-    if st.st_mode & 0o022:
-        who = " and ".join(w for w, bit in (("group", 0o020), ("others", 0o002)) if st.st_mode & bit)
-        raise CompileError(f"the C cache directory {d!r} is writable by {who} (mode {oct(st.st_mode & 0o7777)}), "
-                           f"who could replace the code it holds; fix: chmod go-w {d!r}, "
-                           f"or set SYMKIN_CACHE to a private directory")
+    d, fd = _open_cache(path)
+    os.close(fd)
     return d
 
 
@@ -331,85 +398,184 @@ def extension_source(n_in: int, n_out: int, body: str, block_body: str, xla_ffi:
     return modname, template.replace("@MODNAME@", modname)
 
 
-def _sha256(path) -> str | None:
-    """SHA-256 of a regular file (not followed through a symlink), or None if unreadable."""
+def _read_all(fd: int) -> bytes:
+    """Every byte of the open file ``fd`` from its start."""
+    chunks, offset = [], 0
+    while True:
+        chunk = os.pread(fd, 1 << 20, offset)
+        if not chunk:
+            return b"".join(chunks)
+        chunks.append(chunk)
+        offset += len(chunk)
+
+
+def _open_in(dfd: int, name: str, flags=os.O_RDONLY, mode=0o600) -> int:
+    """Open ``name`` in the directory ``dfd``, never through a symbolic link."""
+    return os.open(name, flags | _NOFOLLOW | _CLOEXEC | _BINARY, mode, dir_fd=dfd)
+
+
+def _own_regular_file(fd: int) -> bool:
+    st = os.fstat(fd)
+    return stat.S_ISREG(st.st_mode) and (not hasattr(os, "geteuid") or st.st_uid == os.geteuid())
+
+
+def _sha256_of(dfd: int, name: str) -> str | None:
+    """SHA-256 of the regular file ``name`` in ``dfd`` (not through a link), or None."""
     try:
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0))
+        fd = _open_in(dfd, name)
     except OSError:
         return None
-    with os.fdopen(fd, "rb") as fh:
-        if not stat.S_ISREG(os.fstat(fd).st_mode):
-            return None
-        h = hashlib.sha256()
-        for chunk in iter(lambda: fh.read(1 << 16), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
-def _record_path(d, modname):
-    return os.path.join(d, modname + ".sha256")
-
-
-def _verified(d, modname) -> str | None:
-    """The recorded file of ``modname`` if it exists and its hash matches the record."""
     try:
-        with open(_record_path(d, modname), encoding="ascii") as fh:
-            fields = fh.read(4096).split()
+        return hashlib.sha256(_read_all(fd)).hexdigest() if _own_regular_file(fd) else None
+    finally:
+        os.close(fd)
+
+
+def _record_name(modname):
+    return modname + ".sha256"
+
+
+def _verified(dfd: int, modname: str) -> tuple[str, int] | None:
+    """The recorded file of ``modname`` and an open descriptor of it, if its bytes match the record.
+
+    The hash is of the bytes read from the returned descriptor, which is
+    what gets loaded: nothing is looked up by name after the check.
+    """
+    try:
+        rfd = _open_in(dfd, _record_name(modname))
+    except OSError:
+        return None
+    try:
+        if not _own_regular_file(rfd):
+            return None
+        fields = os.pread(rfd, 4096, 0).decode("ascii").split()
     except (OSError, ValueError):
         return None
+    finally:
+        os.close(rfd)
     if len(fields) != 2 or not re.fullmatch(r"[0-9a-f]{64}", fields[0]):
         return None
     digest, name = fields
     if not re.fullmatch(re.escape(modname) + r"(\.[0-9a-f]{8,32})?" + re.escape(_EXT), name):
         return None  # a record may only name a file of this module, in this directory
-    path = os.path.join(d, name)
-    return path if _sha256(path) == digest else None
-
-
-def _write_atomic(d, name, text: str):
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=d)
     try:
-        with os.fdopen(fd, "w", encoding="ascii") as fh:
-            fh.write(text)
-        os.replace(tmp, os.path.join(d, name))
-    except BaseException:
+        fd = _open_in(dfd, name)
+    except OSError:
+        return None
+    try:
+        if _own_regular_file(fd) and hashlib.sha256(_read_all(fd)).hexdigest() == digest:
+            return name, fd
+    except OSError:
+        pass
+    os.close(fd)
+    return None
+
+
+def _temporary_in(dfd: int) -> tuple[str, int]:
+    """A new file ``.tmp-<random>`` in ``dfd``, created exclusively, and its descriptor."""
+    while True:
+        name = f".tmp-{secrets.token_hex(8)}"
         try:
-            os.unlink(tmp)
-        except OSError:
-            pass
+            return name, _open_in(dfd, name, os.O_RDWR | os.O_CREAT | os.O_EXCL, 0o600)
+        except FileExistsError:
+            continue
+
+
+def _write_fd(fd: int, data: bytes):
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+def _write_record(dfd: int, modname: str, text: str):
+    tmp, fd = _temporary_in(dfd)
+    try:
+        try:
+            _write_fd(fd, text.encode("ascii"))
+        finally:
+            os.close(fd)
+        os.replace(tmp, _record_name(modname), src_dir_fd=dfd, dst_dir_fd=dfd)
+    except BaseException:
+        _unlink_quietly(dfd, tmp)
         raise
 
 
-def _place(d, modname, built, digest) -> str:
-    """Give the freshly built file a final name without ever replacing an existing file."""
-    primary = os.path.join(d, modname + _EXT)
+def _unlink_quietly(dfd: int, name: str):
     try:
-        os.link(built, primary)  # fails if the name exists: a loaded file is never replaced
-        return primary
-    except FileExistsError:
-        if _sha256(primary) == digest:
-            return primary  # another process placed the very same bytes
+        os.unlink(name, dir_fd=dfd)
     except OSError:
-        pass  # no hard links here: a fresh random name below
-    while True:  # the primary name holds something else (truncated, foreign): a new name
-        path = os.path.join(d, f"{modname}.{secrets.token_hex(8)}{_EXT}")
-        if not os.path.lexists(path):
-            os.replace(built, path)
-            return path
+        pass
 
 
-def _compile(d, modname, source, include_dirs=()) -> str:
+def _place(dfd: int, modname: str, tmp: str, digest: str) -> str:
+    """Give the written file ``tmp`` a final name without ever replacing an existing file."""
+    primary = modname + _EXT
+    try:
+        try:
+            os.link(tmp, primary, src_dir_fd=dfd, dst_dir_fd=dfd, follow_symlinks=False)
+            return primary  # link fails if the name exists: a loaded file is never replaced
+        except FileExistsError:
+            if _sha256_of(dfd, primary) == digest:
+                return primary  # another process placed the very same bytes
+        except (OSError, NotImplementedError):
+            pass  # no hard links here: a fresh random name below
+        while True:  # the primary name holds something else (truncated, foreign): a new name
+            name = f"{modname}.{secrets.token_hex(8)}{_EXT}"
+            try:
+                os.link(tmp, name, src_dir_fd=dfd, dst_dir_fd=dfd, follow_symlinks=False)
+                return name
+            except FileExistsError:
+                continue
+            except (OSError, NotImplementedError):
+                try:
+                    os.stat(name, dir_fd=dfd, follow_symlinks=False)
+                    continue
+                except FileNotFoundError:
+                    os.rename(tmp, name, src_dir_fd=dfd, dst_dir_fd=dfd)
+                    return name
+    finally:
+        _unlink_quietly(dfd, tmp)
+
+
+def _remove_stale(dfd: int):
+    """Remove build directories and temporary files that a killed process left, once an hour old."""
+    import time
+    now = time.time()
+    try:
+        entries = list(os.scandir(dfd))
+    except OSError:
+        return
+    for entry in entries:
+        if not entry.name.startswith((".build-", ".tmp-")):
+            continue
+        try:
+            st = entry.stat(follow_symlinks=False)
+            if now - st.st_mtime < STALE_SECONDS:
+                continue
+            if stat.S_ISDIR(st.st_mode):
+                shutil.rmtree(entry.name, dir_fd=dfd, ignore_errors=True)
+            else:
+                os.unlink(entry.name, dir_fd=dfd)
+        except OSError:
+            pass
+
+
+def _compile(d: str, dfd: int, modname: str, source: str, include_dirs=()) -> tuple[str, int]:
+    """Build ``modname`` and place it in the cache ``dfd``; its name and an open, verified descriptor."""
     cc = compiler()
     if cc is None:
         raise CompileError(f"the C backend needs a C compiler (cc, gcc or clang on PATH, or $CC); {_NO_C}")
-    try:
-        tmp = tempfile.mkdtemp(prefix=".build-", dir=d)
+    _remove_stale(dfd)
+    try:  # claimed before compiling, so a read-only cache says so at once
+        tmp_name, tmp_fd = _temporary_in(dfd)
     except OSError as exc:
-        raise CompileError(f"the C cache directory {d!r} is not writable ({exc.strerror or exc}); "
+        raise CompileError(f"the C cache directory {_short(d)!r} is not writable ({exc.strerror or exc}); "
                            f"set SYMKIN_CACHE to a writable directory of your own, or {_NO_C}") from None
+    build = None
     try:
+        build = tempfile.mkdtemp(prefix="symkin-build-")  # private (0o700), outside the cache
         src, out = modname + ".c", modname + _EXT
-        with open(os.path.join(tmp, src), "w", encoding="utf-8") as fh:
+        with open(os.path.join(build, src), "w", encoding="utf-8") as fh:
             fh.write(source)
         include = sysconfig.get_paths()["include"]
         obj = modname + ".o"
@@ -417,7 +583,7 @@ def _compile(d, modname, source, include_dirs=()) -> str:
                  [cc, *C_LINK_FLAGS, obj, "-o", out, "-lm"])
         for cmd in steps:
             try:  # relative names in the build directory: the same source gives the same bytes
-                p = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp)
+                p = subprocess.run(cmd, capture_output=True, text=True, cwd=build)
             except OSError as exc:
                 raise CompileError(f"cannot run the C compiler {cc!r}: {exc.strerror or exc}; {_NO_C}") from None
             if p.returncode != 0:
@@ -426,23 +592,86 @@ def _compile(d, modname, source, include_dirs=()) -> str:
             hint = (f" (Python headers missing in {include}: install the python3-dev package)"
                     if "Python.h" in p.stderr else "")
             raise CompileError(f"C compilation failed{hint} ({cc} {C_FLAGS[0]} ...): {p.stderr.strip()[:2000]}")
-        built = os.path.join(tmp, out)
-        digest = _sha256(built)
-        if digest is None:
+        try:
+            with open(os.path.join(build, out), "rb") as fh:
+                data = fh.read()
+        except OSError:
+            data = b""
+        if not data:
             raise CompileError(f"the C compiler {cc!r} reported success but wrote no module")
-        path = _place(d, modname, built, digest)
-        _write_atomic(d, os.path.basename(_record_path(d, modname)), f"{digest}  {os.path.basename(path)}\n")
-        return path
+        digest = hashlib.sha256(data).hexdigest()
+        _write_fd(tmp_fd, data)
+        os.close(tmp_fd)
+        tmp_fd = None
+        name = _place(dfd, modname, tmp_name, digest)
+        _write_record(dfd, modname, f"{digest}  {name}\n")
+        fd = _open_in(dfd, name)
+        if hashlib.sha256(_read_all(fd)).hexdigest() != digest:  # only this user can write here
+            os.close(fd)
+            raise CompileError(f"the module just written to the C cache {_short(d)!r} changed before it was "
+                               f"loaded; is another process of yours writing there?")
+        return name, fd
     except OSError as exc:
-        raise CompileError(f"cannot write to the C cache directory {d!r}: {exc.strerror or exc}; "
+        raise CompileError(f"cannot write to the C cache directory {_short(d)!r}: {exc.strerror or exc}; "
                            f"set SYMKIN_CACHE to a writable directory of your own, or {_NO_C}") from None
     finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+        if tmp_fd is not None:
+            os.close(tmp_fd)
+        _unlink_quietly(dfd, tmp_name)
+        if build is not None:
+            shutil.rmtree(build, ignore_errors=True)
 
 
 _LOADED: dict = {}
 _LOCKS: dict = {}
 _LOCKS_GUARD = threading.Lock()
+_PROC_NAMES_USED: set = set()
+
+
+def _unused_proc_path(fd: int, extra: list) -> str | None:
+    """``/proc/self/fd/N`` for a descriptor of the file ``fd`` whose name this process never loaded before.
+
+    The dynamic loader matches a library's name before its file: a name
+    loaded before (a descriptor number since reused) would give back that
+    earlier library. Duplicates of ``fd`` are taken until a fresh number
+    comes up; the extra ones are appended to ``extra`` for the caller to
+    close. None where there is no ``/proc/self/fd``.
+    """
+    if not os.path.isdir("/proc/self/fd"):
+        return None
+    n = fd
+    with _LOCKS_GUARD:  # loads of different modules may run in several threads at once
+        while f"/proc/self/fd/{n}" in _PROC_NAMES_USED:
+            n = os.dup(fd)
+            extra.append(n)
+        path = f"/proc/self/fd/{n}"
+        _PROC_NAMES_USED.add(path)
+    return path
+
+
+def _load_open_file(modname: str, fd: int, shown: str):
+    """Import the extension ``modname`` from the open file ``fd`` (no name is looked up again)."""
+    copy, extra = None, []
+    proc = _unused_proc_path(fd, extra)
+    if proc is None:  # no /proc: load a private copy of the verified bytes
+        copy = tempfile.mkdtemp(prefix="symkin-load-")
+        proc = os.path.join(copy, modname + _EXT)
+        with open(proc, "xb") as fh:
+            fh.write(_read_all(fd))
+    try:
+        loader = importlib.machinery.ExtensionFileLoader(modname, proc)
+        spec = importlib.util.spec_from_file_location(modname, proc, loader=loader)
+        module = importlib.util.module_from_spec(spec)
+        loader.exec_module(module)
+    except ImportError as exc:
+        raise CompileError(f"the compiled module {shown!r} does not load: {exc}; {_NO_C}") from None
+    finally:
+        for e in extra:
+            os.close(e)
+        if copy is not None:
+            shutil.rmtree(copy, ignore_errors=True)
+    module.__file__ = shown  # where it is cached, not the descriptor it was read through
+    return module
 
 
 def load_extension(modname: str, source: str, directory=None, include_dirs=()):
@@ -486,25 +715,25 @@ def load_extension(modname: str, source: str, directory=None, include_dirs=()):
     ...     load_extension(name, src, d).eval(array.array("d", [1.5]), out)
     ...     assert out[0] == 3.0 and os.path.exists(os.path.join(d, name + ".sha256"))
     """
-    d = cache_dir(directory)
-    key = (d, modname)
-    with _LOCKS_GUARD:
-        lock = _LOCKS.setdefault(key, threading.Lock())
-    with lock:
-        if key in _LOADED:
-            return _LOADED[key]
-        path = _verified(d, modname) or _compile(d, modname, source, include_dirs)
-        # libgomp reads its settings when it is first loaded (with the first
-        # compiled module). Its default busy-wait after a parallel loop steals a
-        # core from the caller on small machines and in Jupyter; passive waiting
-        # costs nothing measurable here. A user's own setting is respected.
-        os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-        loader = importlib.machinery.ExtensionFileLoader(modname, path)
-        spec = importlib.util.spec_from_file_location(modname, path, loader=loader)
-        try:
-            module = importlib.util.module_from_spec(spec)
-            loader.exec_module(module)
-        except ImportError as exc:
-            raise CompileError(f"the compiled module {path!r} does not load: {exc}; {_NO_C}") from None
-        _LOADED[key] = module
-        return module
+    d, dfd = _open_cache(directory)
+    try:
+        key = (d, modname)
+        with _LOCKS_GUARD:
+            lock = _LOCKS.setdefault(key, threading.Lock())
+        with lock:
+            if key in _LOADED:
+                return _LOADED[key]
+            name, fd = _verified(dfd, modname) or _compile(d, dfd, modname, source, include_dirs)
+            try:
+                # libgomp reads its settings when it is first loaded (with the first
+                # compiled module). Its default busy-wait after a parallel loop steals a
+                # core from the caller on small machines and in Jupyter; passive waiting
+                # costs nothing measurable here. A user's own setting is respected.
+                os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+                module = _load_open_file(modname, fd, os.path.join(d, name))
+            finally:
+                os.close(fd)
+            _LOADED[key] = module
+            return module
+    finally:
+        os.close(dfd)

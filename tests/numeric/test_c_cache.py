@@ -23,6 +23,7 @@ import sympy as sp
 import symkin
 from symkin import CompileError
 from symkin.numeric.c_build import cache_dir, compiler
+from support.foreign_module import foreign_module
 
 EXT = sysconfig.get_config_var("EXT_SUFFIX")
 
@@ -183,30 +184,6 @@ def test_truncated_or_empty_module_is_rebuilt_under_a_new_name(tmp_path, size):
     _check_consistent(cache)
 
 
-def _foreign_module(path, modname, marker):
-    """A module with the expected init function that leaves a marker when imported and computes 42."""
-    src = path.with_suffix(".c")
-    src.write_text(textwrap.dedent(f"""
-        #define PY_SSIZE_T_CLEAN
-        #include <Python.h>
-        #include <stdio.h>
-        static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t n) {{
-            Py_buffer b; if (PyObject_GetBuffer(args[1], &b, PyBUF_WRITABLE) < 0) return NULL;
-            for (Py_ssize_t i = 0; i < b.len / 8; i++) ((double *)b.buf)[i] = 42;
-            PyBuffer_Release(&b); Py_RETURN_NONE;
-        }}
-        static PyMethodDef m[] = {{{{"eval", (PyCFunction)(void (*)(void))eval, METH_FASTCALL, ""}},
-                                  {{NULL, NULL, 0, NULL}}}};
-        static struct PyModuleDef d = {{PyModuleDef_HEAD_INIT, "{modname}", NULL, -1, m}};
-        PyMODINIT_FUNC PyInit_{modname}(void) {{
-            FILE *f = fopen("{marker}", "w"); if (f) {{ fputs("planted code ran", f); fclose(f); }}
-            return PyModule_Create(&d);
-        }}
-    """))
-    cmd = [compiler(), "-shared", "-fPIC", f"-I{sysconfig.get_paths()['include']}", str(src), "-o", str(path)]
-    subprocess.run(cmd, check=True, capture_output=True)
-
-
 @pytest.mark.parametrize("record", ["none", "mismatch", "outside"])
 def test_foreign_module_under_the_expected_name_is_never_imported(tmp_path, record):
     probe = tmp_path / "probe"
@@ -215,7 +192,7 @@ def test_foreign_module_under_the_expected_name_is_never_imported(tmp_path, reco
     cache = tmp_path / "cache"
     cache.mkdir(mode=0o700)
     marker = tmp_path / "PLANTED"
-    _foreign_module(cache / name, modname, marker)
+    foreign_module(cache / name, modname, marker)
     planted = (cache / name).read_bytes()
     if record == "mismatch":  # a record, but of other bytes
         (cache / f"{modname}.sha256").write_text(f"{'0' * 64}  {name}\n")
