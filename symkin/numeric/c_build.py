@@ -117,7 +117,13 @@ static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {
         PyErr_SetString(PyExc_TypeError, "input and output must be float64 arrays");
         return NULL;
     }}
+#if N_IN > 0
     Py_ssize_t n = bx.len / (Py_ssize_t)(sizeof(double) * N_IN);
+#elif N_OUT > 0
+    Py_ssize_t n = by.len / (Py_ssize_t)(sizeof(double) * N_OUT);  /* no inputs: the batch is the output's */
+#else
+    Py_ssize_t n = 0;
+#endif
     if (bx.len != n * (Py_ssize_t)(sizeof(double) * N_IN) || by.len != n * (Py_ssize_t)(sizeof(double) * N_OUT)) {{
         PyBuffer_Release(&bx); PyBuffer_Release(&by);
         PyErr_SetString(PyExc_ValueError, "input and output sizes do not match");

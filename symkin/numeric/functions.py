@@ -244,6 +244,8 @@ class NumericFunction:
                 raise ShapeError(
                     f"argument {self.spec[0][0]!r} needs a last axis of length {self.spec[0][1]}, got shape {x.shape}")
             return x
+        if not self.spec:  # a function of no arguments: one configuration of nothing
+            return np.empty((0,), _F64)
         pieces = []
         for (name, k), v in zip(self.spec, values):
             a = as_real_array(v, name)

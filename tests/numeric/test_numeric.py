@@ -13,7 +13,7 @@ import pytest
 import sympy as sp
 
 import symkin
-from symkin import ShapeError, coordinates, robots
+from symkin import InputTypeError, ShapeError, coordinates, robots
 from symkin.core.code_export import c_code, python_code, write_c, write_python
 from symkin.numeric import c_available
 from support import EXACT_TOL, FD_STEP, FD_TOL
@@ -371,3 +371,20 @@ def test_loading_a_c_function_keeps_subnormal_numbers():
     tiny = np.nextafter(0.0, 1.0)
     assert float("5e-324") == tiny > 0.0
     assert np.float64(tiny) * 1.0 > 0.0 and np.float64(1e-310) / 10.0 > 0.0
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_a_function_of_no_arguments(backend):
+    """Before: 'need at least one array to concatenate', and a C kernel dividing by N_IN = 0 (SIGILL)."""
+    f = symkin.lambdify([], sp.Matrix([1.5, sp.pi]), backend=backend)
+    assert np.array_equal(f(), [1.5, np.pi]) and f().shape == (2,)
+    assert float(symkin.lambdify([], sp.Float(3), backend=backend)()) == 3.0
+    with pytest.raises(InputTypeError, match=r"expected 0 argument\(s\)"):
+        f(1.0)
+    if backend == "c":  # the kernel itself: the batch is the output's; inputs are refused
+        import array
+        out = array.array("d", [0.0] * 6)
+        f._module.eval(array.array("d"), out)
+        assert list(out) == [1.5, np.pi] * 3
+        with pytest.raises(ValueError, match="sizes do not match"):
+            f._module.eval(array.array("d", [1.0]), out)
