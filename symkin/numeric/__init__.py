@@ -10,7 +10,7 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "c_available": ".functions", "CompileError": ".functions", "prepare": ".functions",
     "prepare_program": ".functions", "param_map": ".functions", "c_kernel_body": ".functions",
     "c_block_body": ".functions", "C_FLAGS": ".c_build", "C_BLOCK": ".c_build", "compiler": ".c_build",
-    "cache_dir": ".c_build", "extension_source": ".c_build", "load_extension": ".c_build",
+    "cache_dir": ".c_cache", "extension_source": ".c_build", "load_extension": ".c_build",
     "ArrayFunction": ".array_backends", "array_function": ".array_backends",
     "casadi_function": ".array_backends", "CasadiCall": ".array_backends", "BACKENDS": ".array_backends",
     "require": ".array_backends", "SweepResult": ".sweep", "sweep": ".sweep", "memory_mb": ".sweep",

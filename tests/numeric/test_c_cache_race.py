@@ -212,14 +212,14 @@ def test_a_module_is_loaded_from_what_was_verified_not_from_its_name(tmp_path, m
     marker = tmp_path / "PLANTED"
     from pathlib import Path
     foreign_module(Path(tmp_path / ("f" + EXT)), name, marker)
-    verified = cb._verified
+    verified = cb.verified
 
     def verify_then_swap(*args):
         found = verified(*args)
         os.replace(tmp_path / ("f" + EXT), cache / (name + EXT))  # the swap lands just after the check
         return found
 
-    monkeypatch.setattr(cb, "_verified", verify_then_swap)
+    monkeypatch.setattr(cb, "verified", verify_then_swap)
     m = cb.load_extension(name, source, str(cache))
     out = array.array("d", [0.0])
     m.eval(array.array("d", [1.5]), out)
