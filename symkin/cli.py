@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import pathlib
 import re
 import sys
 
@@ -309,7 +310,7 @@ def _urdf_links(path):
 
     from .io.safe_text import read_text
 
-    root = ET.fromstring(read_text(path))
+    root = ET.fromstring(read_text(pathlib.Path(path)))
     links = [l.get("name") for l in root.findall("link")]
     parents = {p.get("link") for p in root.findall("joint/parent")}
     return links, [l for l in links if l not in parents]
@@ -335,7 +336,7 @@ def _load_unreported(path: str, tip: str | None, snap: bool):
     is_urdf = os.path.splitext(path)[1].lower() in (".urdf", ".xml")
     if tip is None:
         try:
-            return from_urdf(path, snap=snap) if is_urdf and os.path.isfile(path) else load(path)
+            return from_urdf(pathlib.Path(path), snap=snap) if is_urdf and os.path.isfile(path) else load(path)
         except RobotFileError as exc:
             if "pass tip=" not in str(exc):
                 raise
@@ -346,7 +347,7 @@ def _load_unreported(path: str, tip: str | None, snap: bool):
         raise _Usage(f"--tip chooses a branch of a URDF robot file; {path} is not a .urdf")
     if not os.path.isfile(path):
         raise OSError(f"no such robot file: {path!r}")
-    chain = from_urdf(path, tip=tip, snap=snap)
+    chain = from_urdf(pathlib.Path(path), tip=tip, snap=snap)
     links = _urdf_links(path)[0]
     if tip not in links:
         raise RobotFileError(f"{path}: --tip {tip!r} is not a link of the URDF (links: {', '.join(links)})")

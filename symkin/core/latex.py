@@ -71,14 +71,17 @@ _TEXT_ACCENTS = {"\u0300": "\\`", "\u0301": "\\'", "\u0302": "\\^", "\u0303": "\
                  "\u0306": r"\u", "\u0307": r"\.", "\u0308": '\\"', "\u030a": r"\r", "\u030b": r"\H",
                  "\u030c": r"\v", "\u0327": r"\c"}
 _ALNUM = re.compile(r"[A-Za-z0-9]+\Z")
-_MATH_PASS = set("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789.,;:!?()[]/*+-=<>|'\"@`")
+_MATH_PASS = set("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789.,;:!?()/+-=<>|'\"@`")
 _MATH_SPECIAL = {"\\": r"\backslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "%": r"\%", "#": r"\#",
-                 "&": r"\&", "_": r"\_", "~": r"\sim{}", "^": r"\hat{}", " ": "\\ "}
+                 "&": r"\&", "_": r"\_", "~": r"\sim{}", "^": r"\hat{}", " ": "\\ ",
+                 # braced, so that a name never puts a bare [ or * after a \\ (an optional argument)
+                 "[": "{[}", "]": "{]}", "*": "{*}"}
 _TEXT_LETTERS = {"ß": r"\ss{}", "æ": r"\ae{}", "Æ": r"\AE{}", "œ": r"\oe{}", "Œ": r"\OE{}", "ø": r"\o{}",
                  "Ø": r"\O{}", "ł": r"\l{}", "Ł": r"\L{}", "ı": r"\i{}"}
 _TEXT_SPECIAL = {"\\": r"\textbackslash{}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
                  "<": r"\ensuremath{<}", ">": r"\ensuremath{>}", "|": r"\ensuremath{|}",
-                 **{c: "\\" + c for c in "{}$%#&_"}}
+                 **{c: "\\" + c for c in "{}$%#&_"},
+                 "[": "{[}", "]": "{]}", "*": "{*}"}  # after a \\, [30cm] would be a dimension
 _RATE_ACCENTS = {1: r"\dot{%s}", 2: r"\ddot{%s}", 3: r"\dddot{%s}", 4: r"\ddddot{%s}"}  # as Coordinate's
 _ACCENT = re.compile(r"\\(?:grave|acute|hat|tilde|bar|breve|dot|ddot|dddot|ddddot|check|mathring|vec)\{")
 _CONTROL_WORD_END = re.compile(r"\\[A-Za-z]+\Z")

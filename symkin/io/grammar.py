@@ -36,6 +36,7 @@ True
 from __future__ import annotations
 
 import math
+import random
 import re
 from collections.abc import Mapping
 
@@ -74,6 +75,11 @@ MAX_CONSTANT_DIGITS = 100
 #: Longest name.
 MAX_NAME_CHARS = 64
 
+#: Longest label: a robot's, a frame's, a link's or a joint's name as
+#: text (not a symbol). Documents and terminals show it whole; a label of
+#: 200,000 characters would pass the file-size limit and break pdflatex.
+MAX_LABEL_CHARS = 200
+
 #: Functions a mechanism file's equations may call (robot files call none).
 FUNCTIONS = {"sin": sp.sin, "cos": sp.cos, "sqrt": sp.sqrt}
 
@@ -106,6 +112,40 @@ def show_text(text, limit: int = 60) -> str:
     """
     r = repr(text)
     return r if len(r) <= limit else r[:limit - 4] + "...'"
+
+
+def check_label(text, where: str = "name") -> str:
+    """``text``, a label from a file (a robot's, frame's, link's or joint's name), checked for length.
+
+    Parameters
+    ----------
+    text : str
+    where : str, optional
+        Prefix of the error message (which file and key).
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    RobotFileError
+        For a label longer than :data:`MAX_LABEL_CHARS` characters.
+
+    Examples
+    --------
+    >>> from symkin.io.grammar import check_label
+    >>> check_label("shoulder_pan_joint")
+    'shoulder_pan_joint'
+    >>> check_label("x" * 201, "robot.toml: name")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    symkin.RobotFileError: robot.toml: name is 201 characters long ('xxxxx...'); labels may have at most 200
+    """
+    if len(text) > MAX_LABEL_CHARS:
+        raise RobotFileError(f"{where} is {len(text)} characters long ({show_text(text, 10)}); "
+                             f"labels may have at most {MAX_LABEL_CHARS}")
+    return text
 
 
 def check_name(name, where: str = "name") -> str:
@@ -266,6 +306,29 @@ def tokenize(text: str) -> list[tuple[str, str]]:
     return out
 
 
+def _identically_zero(e) -> bool:
+    """Whether ``e`` (a divisor, at most :data:`MAX_EXPR_CHARS` of text) is zero whatever its symbols are.
+
+    Three seeded random points decide (a nonzero expression of these
+    functions vanishes at all three with probability zero); a zero there is
+    confirmed symbolically, so the answer is exact either way.
+    """
+    if not e.free_symbols:
+        return bool(e.equals(0))
+    rng = random.Random(1729)
+    syms = sorted(e.free_symbols, key=str)
+    for _ in range(3):
+        point = {s: sp.Float(rng.uniform(0.3, 2.7) * (1 if s.is_positive or rng.random() < 0.5 else -1))
+                 for s in syms}
+        try:
+            v = complex(e.evalf(30, subs=point))
+        except (TypeError, ValueError):  # not a number there (zoo): not zero everywhere
+            return False
+        if abs(v) > 1e-20:
+            return False
+    return sp.simplify(e) == 0
+
+
 def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
                functions: Mapping | None = None) -> sp.Expr:
     """Parse a number or expression of a robot file into SymPy, safely.
@@ -374,8 +437,9 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
         while peek() in (("op", "*"), ("op", "/")):
             op = take()[1]
             rhs, d2, n2 = factor(depth)
-            if op == "/" and rhs == 0:
-                raise RobotFileError(f"{where}: division by zero in {shown}")
+            if op == "/" and (rhs == 0 or _identically_zero(rhs)):
+                raise RobotFileError(f"{where}: division by zero in {shown}"
+                                     + ("" if rhs == 0 else f" (the divisor {rhs} is zero for every value)"))
             value, deg, n = size(value * rhs if op == "*" else value / rhs, deg + d2, n * n2)
         return value, deg, n
 
@@ -409,7 +473,10 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
                 inner, deg, _ = expr(depth + 1)
                 if take() != ("op", ")"):
                     raise RobotFileError(f"{where}: missing ')' in {shown}")
-                return functions[val](inner), min(deg, 1), 1
+                value = functions[val](inner)
+                if value.has(sp.I):
+                    raise RobotFileError(f"{where}: {val}({inner}) is not real (it is {value}) in {shown}")
+                return value, min(deg, 1), 1
             if val == "pi":
                 return sp.pi, 1, 1
             if val not in symbols:

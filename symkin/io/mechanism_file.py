@@ -42,7 +42,7 @@ import sympy as sp
 
 from ..core.coordinates import Coordinate
 from ..errors import MechanismError
-from .grammar import (FUNCTIONS, MAX_ROWS, RobotFileError, check_name, expr_text, expr_text_any, parse_expr, show_text, tokenize)
+from .grammar import (FUNCTIONS, MAX_ROWS, RobotFileError, check_label, check_name, expr_text, expr_text_any, parse_expr, show_text, tokenize)
 from .safe_text import load_toml, name_list, toml_string
 
 __all__ = ["from_toml", "to_toml"]
@@ -115,6 +115,7 @@ def from_toml(source, name: str | None = None):
     title = data.get("name", name or "mechanism")
     if not isinstance(title, str):
         raise RobotFileError(f"{where}: 'name' must be a string")
+    check_label(title, f"{where}: name")
     roles = {r: name_list(data, r, where) for r in ("actuated", "passive", "output")}
     positive = set(name_list(data, "positive", where))
     coords = {n: Coordinate(n) for names in roles.values() for n in names}

@@ -59,6 +59,7 @@ from __future__ import annotations
 
 import difflib
 import os
+import pathlib
 import re
 
 import sympy as sp
@@ -66,7 +67,7 @@ import sympy as sp
 from ..chain import SerialChain
 from ..core.coordinates import Coordinate
 from ..errors import DHError
-from .grammar import (FUNCTIONS, MAX_DEPTH, MAX_EXPR_CHARS, MAX_FILE_BYTES, MAX_POWER, MAX_ROWS, RobotFileError, check_name, expr_text, parse_expr, show_text, tokenize)
+from .grammar import (FUNCTIONS, MAX_DEPTH, MAX_EXPR_CHARS, MAX_FILE_BYTES, MAX_POWER, MAX_ROWS, RobotFileError, check_label, check_name, expr_text, parse_expr, show_text, tokenize)
 from .safe_text import load_toml, name_list, read_text, toml_string
 
 __all__ = ["RobotFileError", "parse_expr", "from_toml", "to_toml", "load", "from_urdf",
@@ -224,6 +225,7 @@ def from_toml(source, name: str | None = None) -> SerialChain:
     title, convention = data.get("name", name or "robot"), data.get("convention", "modified")
     if not isinstance(title, str):
         raise RobotFileError(f"{where}: 'name' must be a string")
+    check_label(title, f"{where}: name")
     if convention not in ("modified", "standard"):
         raise RobotFileError(f"{where}: convention must be \"modified\" or \"standard\", not {show_text(convention)}")
     angles = data.get("angles", "radians")
@@ -257,6 +259,7 @@ def from_toml(source, name: str | None = None) -> SerialChain:
             if k in ("joint", "name"):
                 if not isinstance(v, str):
                     raise RobotFileError(f"{where}: row {i}: {k} must be a string")
+                check_label(v, f"{where}: row {i}: {k}")
                 if k == "name" and v and frames.setdefault(v, i) != i:
                     raise RobotFileError(f"{where}: row {i}: name {show_text(v)} is also the name of row {frames[v]}")
                 row[k] = v
@@ -286,6 +289,12 @@ def from_toml(source, name: str | None = None) -> SerialChain:
                                  'so its value has no one unit; with angles = "degrees" give them separate parameters')
         if k in in_angles and k not in in_lengths:   # an angle: degrees converted, radians checked
             value = _angle(value, v, f"{where}: values.{k}", angles)
+        elif k in in_angles:  # an angle and a length, in radians: checked as an angle all the same
+            try:
+                _angle(value, v, f"{where}: values.{k}", angles)
+            except RobotFileError as exc:
+                raise RobotFileError(f"{exc} ({k!r} is used both in an angle and in a length: "
+                                     f"give them separate parameters if the length is meant)") from None
         params[symbols[k]] = value
     try:
         return SerialChain.from_dh(out_rows, convention, name=title, parameters=params)
@@ -374,12 +383,13 @@ def load(path) -> SerialChain:
     if not os.path.exists(p):
         raise OSError(f"no such robot file: {p!r}")
     ext = os.path.splitext(p)[1].lower()
+    as_path = pathlib.Path(p)  # always read as a path: a name with a newline is not the file's text
     if ext == ".toml":
-        text = read_text(p)
+        text = read_text(as_path)
         if re.search(r'^\s*kind\s*=\s*"closed-loop"', text, re.MULTILINE):
             from .mechanism_file import from_toml as mechanism_from_toml
             return mechanism_from_toml(text, name=os.path.basename(p))
         return from_toml(text, name=os.path.basename(p))
     if ext in (".urdf", ".xml"):
-        return from_urdf(os.fspath(p))
+        return from_urdf(as_path)
     raise RobotFileError(f"{p}: unknown robot file type {ext!r}; expected .toml or .urdf")

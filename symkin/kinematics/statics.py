@@ -45,6 +45,7 @@ from ..lazy import public
 __all__ = [
     "JointForces",
     "joint_forces",
+    "tip_wrench",
     "manipulability",
     "manipulability_gradient",
     "condition_number",
@@ -139,6 +140,7 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
         raise InputError("the program form is tau = J^T F (method='jacobian'); method='propagation' is closed")
     f = as_vector3(force, "force")
     n = as_vector3(moment, "moment")
+    _check_wrench_names(chain, f, n)
     N = chain.n_frames
     j = N if frame is None else chain.check_index(frame)
     if program:
@@ -153,6 +155,72 @@ def joint_forces(chain, force, moment, frame: int | None = None, method: str = "
     return JointForces.make(simplify_with(chain.simplifier, sp.ImmutableMatrix(tau)), chain=chain, force=f,
                                moment=n, frame=j,
                                method=method, wrench_symbols=wrench_symbols(chain, sp.Matrix.vstack(f, n)))
+
+
+def _chain_symbol_names(chain) -> set:
+    """Names of every symbol the chain uses: its coordinates, its parameters, its steps' constants."""
+    names = {str(q) for q in chain.coordinates} | {str(k) for k in chain.parameters}
+    for s in chain.steps:
+        names |= {str(x) for x in s.transform().free_symbols}
+    return names
+
+
+def tip_wrench(chain) -> tuple[sp.Matrix, sp.Matrix]:
+    r"""Symbols for a tip wrench ``f = (f_x, f_y, f_z)``, ``n = (n_x, n_y, n_z)``, apart from the chain's own.
+
+    Where a robot already has a parameter of one of those names (a length
+    ``f_x``), the next free pair of letters is taken (``F``/``N``, then
+    ``f_w``/``n_w``, …), so that a torque never mixes the two.
+
+    Parameters
+    ----------
+    chain : SerialChain
+
+    Returns
+    -------
+    (f, n) : pair of 3 × 1 sympy.Matrix of real symbols
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin import SerialChain
+    >>> from symkin.kinematics.statics import tip_wrench
+    >>> from symkin import coordinates
+    >>> fx, (q,) = sp.Symbol("f_x", positive=True), coordinates("q_1")
+    >>> tip_wrench(SerialChain.from_dh([dict(alpha=0, a=0, d=0, theta=q)]))[0].T
+    Matrix([[f_x, f_y, f_z]])
+    >>> tip_wrench(SerialChain.from_dh([dict(alpha=0, a=fx, d=0, theta=q)]))[0].T
+    Matrix([[F_x, F_y, F_z]])
+
+    References
+    ----------
+    Lecture: statics, τ = [J]^T F (section on statics).
+    """
+    taken = _chain_symbol_names(chain)
+    for k in range(100):
+        fb, nb = [("f", "n"), ("F", "N")][k] if k < 2 else (f"f_w{k - 1}", f"n_w{k - 1}")
+        names = [f"{b}_{a}" for b in (fb, nb) for a in "xyz"]
+        if not taken & set(names):
+            syms = sp.symbols(" ".join(names), real=True)
+            return sp.Matrix(syms[:3]), sp.Matrix(syms[3:])
+    raise InputError("no free names for the tip wrench's symbols")  # 100 taken pairs: not a robot
+
+
+def _check_wrench_names(chain, f, n):
+    """A wrench symbol that prints like one of the chain's symbols but is another would read as it."""
+    own = {}
+    for q in chain.coordinates:
+        own[str(q)] = q
+    for s in chain.steps:
+        for x in s.transform().free_symbols:
+            own.setdefault(str(x), x)
+    for e in (*f, *n):
+        for x in sp.sympify(e).free_symbols:
+            if str(x) in own and own[str(x)] != x:
+                raise InputError(f"the wrench's symbol {x} has the name of another symbol of the robot "
+                                 f"(with other assumptions), so tau would print them alike; name "
+                                 f"the wrench's symbols apart (symkin.kinematics.statics.tip_wrench(chain) "
+                                 f"gives free names)")
 
 
 def _inward(chain, f, n, j):
@@ -453,4 +521,5 @@ def null_wrench(J, tol: float = 1e-9):
     smax = s.max() if s.size else 0.0
     return U[:, full <= tol * max(smax, 1.0)]
 
-public(JointForces, condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, velocity_ellipsoid)  # symkin.JointForces …: reprs and pickles name no internal module
+public(JointForces, condition_number, force_ellipsoid, joint_forces, manipulability, null_wrench, tip_wrench,
+       velocity_ellipsoid)  # symkin.JointForces …: reprs and pickles name no internal module

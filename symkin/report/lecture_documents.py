@@ -20,9 +20,11 @@ from collections.abc import Callable
 import sympy as sp
 
 from .document import Derivation, Tex, plain_name
+from .markdown import escape_markdown, inline_math
 from ..core.latex import LectureLatexPrinter, escape_math, escape_text, quantity
 from ..core.simplification import trig_equal
 from ..errors import InputError
+from ..kinematics.statics import tip_wrench
 
 __all__ = ["robot_derivation", "euler_derivation", "dh_table_latex", "dh_table_text", "dh_table_markdown",
            "frame_tex", "WHAT"]
@@ -53,7 +55,8 @@ def dh_table_latex(chain) -> str:
         order = (1, 2, 3, 4)
     lines = [r"\begin{tabular}{c|cccc|c}", r"\hline", "$i$ & " + " & ".join(cols) + r" & joint \\ \hline"]
     for i, link in enumerate(chain.steps, start=1):
-        label = escape_text(link.name) if link.name else str(i)
+        # each data row starts with {}: after the previous row's \\, a [ would open an optional argument
+        label = "{}" + (escape_text(link.name) if link.name else str(i))
         kind = escape_text(str(link.kind))
         if link.dh is None:
             lines.append(f"{label} & \\multicolumn{{4}}{{c|}}{{(general joint)}} & {kind} \\\\")
@@ -95,6 +98,9 @@ def dh_table_text(chain) -> str:
 def dh_table_markdown(chain) -> str:
     """The chain's DH table as a Markdown table with lecture-notation math (for Jupyter).
 
+    Row names and joint kinds are escaped (:func:`symkin.report.markdown.escape_markdown`),
+    the entries' math made safe (:func:`symkin.report.markdown.markdown_math`).
+
     Examples
     --------
     >>> from symkin import robots
@@ -110,11 +116,11 @@ def dh_table_markdown(chain) -> str:
         cols, order = [r"$\alpha_{i-1}$", r"$a_{i-1}$", r"$d_i$", r"$\theta_i$"], (1, 2, 3, 4)
     lines = ["| $i$ | " + " | ".join(cols) + " | joint |", "|" + "---|" * (len(cols) + 2)]
     for i, link in enumerate(chain.steps, start=1):
-        label = (link.name or str(i)).replace("|", "/")
+        label, kind = escape_markdown(link.name or str(i)), escape_markdown(str(link.kind))
         if link.dh is None:
-            lines.append(f"| {label} | (general joint) | | | | {link.kind} |")
+            lines.append(f"| {label} | (general joint) | | | | {kind} |")
             continue
-        lines.append(f"| {label} | " + " | ".join(f"${p.doprint(link.dh[k])}$" for k in order) + f" | {link.kind} |")
+        lines.append(f"| {label} | " + " | ".join(inline_math(p.doprint(link.dh[k])) for k in order) + f" | {kind} |")
     return "\n".join(lines)
 
 
@@ -128,7 +134,9 @@ def frame_tex(label) -> str:
     ('3', '\\mathrm{Tool}')
     """
     s = str(label)
-    return s if s.isdigit() or len(s) == 1 and s.isascii() and s.isalpha() else escape_math(s)
+    if s.isascii() and (s.isdigit() or len(s) == 1 and s.isalpha()):  # not ١٢ or １: pdflatex has no glyph
+        return s
+    return escape_math(s)
 
 
 def _frame(chain, i) -> Tex:
@@ -280,8 +288,7 @@ def _program_sections(doc, chain, what, j, progress):
     elif what == "velocities":
         p, lhs = twist_program(chain, j, progress), quantity("twist", chain.frame_label(N), chain.frame_label(j))
     else:
-        f = sp.Matrix(sp.symbols("f_x f_y f_z", real=True))
-        n = sp.Matrix(sp.symbols("n_x n_y n_z", real=True))
+        f, n = tip_wrench(chain)  # f_x ... n_z, unless the robot has parameters of those names
         p, lhs = statics_program(chain, f, n, j, progress), r"\tau"
     topic = {"fk": "End-effector pose", "jacobian": "Geometric Jacobian", "velocities": "Velocity of the last frame",
              "statics": "Joint torques and forces for a tip wrench"}[what]
@@ -359,8 +366,7 @@ def _jacobian_sections(doc, chain, what, frame):
             doc.paragraph("These families are singular (each proved: every minor vanishes on it); "
                           "the whole singular set is where all the minors vanish together.")
         return
-    f = sp.Matrix(sp.symbols("f_x f_y f_z", real=True))
-    n = sp.Matrix(sp.symbols("n_x n_y n_z", real=True))
+    f, n = tip_wrench(chain)  # f_x ... n_z, unless the robot has parameters of those names
     doc.heading(["Joint torques and forces for a wrench ", Tex(r"\mathcal{F} = [\mathbf{f};\ \mathbf{n}]",
                                                                "F = [f; n]"),
                  " at the origin of frame ", _frame(chain, N), ", described in frame ", _frame(chain, j)])
@@ -379,7 +385,7 @@ def _jacobian_sections(doc, chain, what, frame):
 _WORDS = [  # plain-text phrases of the singular-set descriptions, and their math
     (r"det\(JᵀJ\)", r"\det([J]^{T}[J])"), (r"det\(J Jᵀ\)", r"\det([J][J]^{T})"),
     (r"Σ minors²", r"\sum_{k} \Delta_{k}^{2}"), (r"det J\b", r"\det[J]"),
-    (r"\b(\d+)x(\d+)\b", r"%s \times %s"), (r"\bomega_([xyz])\b", r"\omega_{%s}"), (r"\bv_([xyz])\b", r"v_{%s}"),
+    (r"\b([0-9]+)x([0-9]+)\b", r"%s \times %s"), (r"\bomega_([xyz])\b", r"\omega_{%s}"), (r"\bv_([xyz])\b", r"v_{%s}"),
 ]
 _WORD = re.compile("|".join(f"(?:{p})" for p, _ in _WORDS))
 

@@ -30,10 +30,10 @@ from symkin import Derivation, dot
 from symkin.core.coordinates import Coordinate
 from symkin.report.lecture_documents import dh_table_latex, robot_derivation
 from symkin.core.latex import escape_math, escape_text, latex, name_latex, quantity
+from support.latex import compile_tex as _compile, require_pdflatex as _require_pdflatex
 
 pytestmark = pytest.mark.symbolic
 
-PDFLATEX = shutil.which("pdflatex")
 PDFTOTEXT = shutil.which("pdftotext")
 WHAT = ("velocities", "fk", "jacobian", "singularities", "statics")
 
@@ -167,26 +167,6 @@ def test_dh_table_escapes_frame_names():
 
 
 # -- pdflatex ------------------------------------------------------------------
-
-def _require_pdflatex():
-    if PDFLATEX is None:
-        if os.environ.get("CI"):
-            pytest.fail("pdflatex is missing in CI: .ci/run must install TeX Live")
-        pytest.skip("pdflatex not installed on this machine (CI installs it)")
-
-
-def _compile(tex_path):
-    """pdflatex without shell escape; returns the log text (asserting success)."""
-    _require_pdflatex()
-    d, base = os.path.split(tex_path)
-    p = subprocess.run([PDFLATEX, "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error", base],
-                       cwd=d, capture_output=True, timeout=120)
-    log = p.stdout.decode("latin-1")
-    assert p.returncode == 0, log[-3000:]
-    with open(tex_path[:-4] + ".pdf", "rb") as fh:
-        assert fh.read(5) == b"%PDF-"
-    return log
-
 
 def _pdf_text(pdf):
     """The text of a PDF: pdftotext if installed, else the strings of its inflated content streams."""
