@@ -1,5 +1,5 @@
 """Documents: the width estimate, the layout, :class:`Derivation` (LaTeX / Markdown / text), the
-derivations of serial arms and Euler sequences, loop documents and Jupyter display.
+derivations of serial arms and Euler sequences, loop documents, Jupyter display and its safe Markdown.
 """
 
 from ..lazy import attach
@@ -12,4 +12,5 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "dh_table_markdown": ".lecture_documents", "frame_tex": ".lecture_documents",
     "WHAT": ".lecture_documents", "derivation": ".loop_documents", "init_printing": ".jupyter",
     "lecture_printer": ".jupyter", "lecture_latex": ".jupyter",
+    "escape_markdown": ".markdown", "markdown_math": ".markdown", "inline_math": ".markdown",
 })

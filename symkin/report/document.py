@@ -35,10 +35,15 @@ import sympy as sp
 
 from ..output import printable, write_text
 from .layout import Layout, Row
+from .markdown import escape_markdown, inline_math, markdown_math
 from ..core.latex import LectureLatexPrinter, as_printable, escape_text
 from .tex_width import tex_width
 from ..errors import InputError, InputTypeError
 from ..lazy import public
+
+#: Between two rows of an ``align``: ``\relax`` ends the look-ahead of ``\\``
+#: for ``*`` or ``[<dimension>]``, so a row can begin with anything.
+_ROW_BREAK = " \\\\" + r"\relax" + "\n"
 
 __all__ = ["Derivation", "Tex", "PAGE_WIDTHS"]
 
@@ -367,7 +372,7 @@ class Derivation:
         out = []
         if defs:
             out.append(r"\begin{align*}")
-            out.append(" \\\\\n".join(r for name, drows in defs for r in layout.rows_tex(drows, label=name)))
+            out.append(_ROW_BREAK.join(r for name, drows in defs for r in layout.rows_tex(drows, label=name)))
             out.append(r"\end{align*}")
         if e.note:  # beside the last line if it fits there, else on a line of its own
             note = r"\qquad \left(%s\right)" % self._math(e.note, printer)
@@ -388,7 +393,7 @@ class Derivation:
             body.append(t + ((" " + tag) if k == 0 else r" \notag"))
         if e.numbered:
             out.append(r"\refstepcounter{equation}")
-        out += [r"\begin{align}", " \\\\\n".join(body), r"\end{align}"]
+        out += [r"\begin{align}", _ROW_BREAK.join(body), r"\end{align}"]
         return out
 
     def _definitions(self, printer) -> list[str]:
@@ -442,23 +447,26 @@ class Derivation:
         return printable("\n".join(out))
 
     def _repr_markdown_(self) -> str:
-        """Jupyter: headings, text and equations in the lecture notation (MathJax)."""
+        """Jupyter: headings, text and equations in the lecture notation (MathJax).
+
+        Text is escaped (:func:`symkin.report.markdown.escape_markdown`) and
+        math made safe (:func:`symkin.report.markdown.markdown_math`): no
+        name becomes HTML, a link, emphasis or math. A paragraph's
+        ``markdown`` is trusted as given (as ``latex=True`` text is).
+        """
         printer = LectureLatexPrinter()
         layout = Layout(900.0, 11, printer)
-        out = [f"## {self.title}"] if self.title else []
+        out = [f"## {escape_markdown(self.title)}"] if self.title else []
         for b in self._blocks:
             if isinstance(b, _Display):
-                out.append("$$%s%s$$" % (b.tex.latex, f"\\quad\\text{{(eq. {b.ref})}}" if b.ref else ""))
+                tag = f"\\quad\\text{{(eq. {b.ref})}}" if b.ref else ""
+                out.append("$$%s$$" % markdown_math(b.tex.latex + tag))
                 continue
             if isinstance(b, _Text):
                 if b.markdown is not None:
                     out.append(b.markdown)
-                elif b.raw is not None:
-                    continue
-                else:
-                    text = "".join(f"${p.latex}$" if isinstance(p, Tex) else
-                                   f"${printer.doprint(p)}$" if isinstance(p, sp.Basic) else p for p in b.parts)
-                    out.append(("### " if b.heading else "") + text)
+                elif b.raw is None:
+                    out.append(("### " if b.heading else "") + self._markdown(b.parts, printer))
                 continue
             for e in b.equations:
                 defs, rows = layout.fit_zero(e.rhs) if e.zero else layout.fit(e.lhs, e.rhs, e.entries)
@@ -466,8 +474,23 @@ class Derivation:
                 tex += [layout.row_tex(r) for r in rows]
                 tag = f"\\quad\\text{{(eq. {e.ref})}}" if e.ref else ""
                 note = r"\quad\left(%s\right)" % self._math(e.note, printer) if e.note else ""
-                out.append("$$\\begin{aligned}" + " \\\\ ".join(tex) + note + tag + "\\end{aligned}$$")
+                out.append("$$%s$$" % markdown_math("\\begin{aligned}" + " \\\\ ".join(tex) + note + tag
+                                                    + "\\end{aligned}"))
         return "\n\n".join(out)
+
+    @staticmethod
+    def _markdown(parts, printer) -> str:
+        """A heading's or paragraph's parts as Markdown: text escaped, math as safe ``$…$``."""
+        out, after_math = [], False
+        for p in parts:
+            if isinstance(p, (Tex, sp.Basic)):
+                m = inline_math(p.latex if isinstance(p, Tex) else printer.doprint(p))
+                out.append(" " + m if after_math and m else m)   # $a$$b$ would open a display
+                after_math = after_math or bool(m)
+            elif p:
+                out.append(escape_markdown(p))
+                after_math = False
+        return "".join(out)
 
     def _repr_latex_(self) -> str:
         printer = LectureLatexPrinter()

@@ -187,7 +187,7 @@ def test_one_number_per_equation_with_the_lecture_reference_in_its_tag():
     for block in re.findall(r"\\begin\{align\}(.*?)\\end\{align\}", tex, re.S):
         tags = re.findall(r"\\tag\*?\{", block)
         assert len(tags) == 1, block[:300]
-        assert block.count(r"\notag") == block.count("\\\\\n")
+        assert block.count(r"\notag") == block.count("\\\\\\relax\n")
     assert "lecture eq.~13" in tex and "lecture eq.~14" in tex
     assert "(eq. 13)" in doc.to_text()
 
