@@ -1,6 +1,6 @@
 # Two entry points for a fresh clone: `make demo` and `make test`.
 # Each creates .venv (if missing) and installs what it needs: `make demo` the
-# runtime dependencies only (sympy, numpy), `make test` the `test` extra (the
+# runtime dependencies only (sympy, numpy, defusedxml), `make test` the `test` extra (the
 # peers: SciPy, Pinocchio, the notebook runner). `make test` after `make demo`
 # upgrades the same venv. One stamp per install, each newer than pyproject.toml.
 # Conveniences: `make test-fast` (the fast tier, -m "not slow"), `make notebooks`

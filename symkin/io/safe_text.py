@@ -3,7 +3,8 @@ r"""Reading robot and mechanism files: size-limited text, TOML with checked keys
 The file-level steps :mod:`symkin.io.robot_file`, :mod:`symkin.io.mechanism_file`
 and :mod:`symkin.io.urdf` share, around the expression grammar of
 :mod:`symkin.io.grammar`: :func:`read_text` (at most
-:data:`~symkin.io.grammar.MAX_FILE_BYTES`, UTF-8), :func:`load_toml` (the
+:data:`~symkin.io.grammar.MAX_FILE_BYTES`, UTF-8; :func:`read_source` the
+same bytes undecoded), :func:`load_toml` (the
 top-level keys checked), :func:`name_list` (declared names, each checked by
 :func:`~symkin.io.grammar.check_name`) and :func:`toml_string` (a string
 that cannot add keys to the file it is written into). Every refusal is a
@@ -25,7 +26,7 @@ import tomllib
 from .grammar import MAX_FILE_BYTES, RobotFileError, check_name, show_text
 from ..errors import InputTypeError
 
-__all__ = ["read_text", "load_toml", "name_list", "toml_string"]
+__all__ = ["read_source", "read_text", "load_toml", "name_list", "toml_string"]
 
 
 # ---------------------------------------------------------------------------
@@ -49,6 +50,69 @@ def toml_string(s: str) -> str:
     esc = {'"': '\\"', "\\": "\\\\", "\n": "\\n"}
     return '"' + "".join(esc.get(c) or (f"\\u{ord(c):04X}" if ord(c) < 0x20 or ord(c) == 0x7F else c)
                          for c in s) + '"'
+
+
+def read_source(source) -> tuple[bytes | str, str | None]:
+    """The raw content of a path, bytes or a string, refusing anything too large.
+
+    What :func:`read_text` reads before it decodes: a format whose encoding
+    is not always UTF-8 (XML, :mod:`symkin.io.xml_text`) decodes the bytes
+    itself.
+
+    Parameters
+    ----------
+    source : str, os.PathLike, bytes or bytearray
+        A path (a ``PathLike``, or a one-line string naming a file that
+        exists), the file's bytes, or the text itself.
+
+    Returns
+    -------
+    data : bytes or str
+        The file's bytes (a path, bytes), or the text itself (a string).
+    path : str or None
+        The path read, or None.
+
+    Raises
+    ------
+    RobotFileError
+        For more than :data:`MAX_FILE_BYTES` bytes, a path that is not a
+        regular file, or a source of another type.
+
+    Examples
+    --------
+    >>> from symkin.io.safe_text import read_source
+    >>> read_source(b'name = "arm"')
+    (b'name = "arm"', None)
+    """
+    if isinstance(source, (bytes, bytearray)):
+        if len(source) > MAX_FILE_BYTES:
+            raise RobotFileError(f"robot file larger than {MAX_FILE_BYTES} bytes")
+        return bytes(source), None
+    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source and os.path.exists(source)):
+        path = os.fspath(source)
+        # opened without blocking (a FIFO or a device would wait forever for a writer) and checked on the
+        # descriptor itself: only a regular file is read
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        try:
+            st = os.fstat(fd)
+        except OSError:
+            os.close(fd)
+            raise
+        if not stat.S_ISREG(st.st_mode):
+            os.close(fd)
+            raise RobotFileError(f"{path}: not a regular file (a directory, FIFO or device), so not a robot file")
+        with os.fdopen(fd, "rb") as fh:
+            if st.st_size > MAX_FILE_BYTES:
+                raise RobotFileError(f"{path}: {st.st_size} bytes, larger than the {MAX_FILE_BYTES}-byte limit")
+            data = fh.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise RobotFileError(f"{path}: larger than the {MAX_FILE_BYTES}-byte limit")
+        return data, path
+    if isinstance(source, str):
+        if len(source.encode()) > MAX_FILE_BYTES:
+            raise RobotFileError(f"robot file larger than {MAX_FILE_BYTES} bytes")
+        return source, None
+    raise RobotFileError(f"cannot read a robot file from a {type(source).__name__}")
 
 
 def read_text(source) -> str:
@@ -81,41 +145,13 @@ def read_text(source) -> str:
     ...
     symkin.RobotFileError: robot file larger than 1000000 bytes
     """
-    if isinstance(source, (bytes, bytearray)):
-        if len(source) > MAX_FILE_BYTES:
-            raise RobotFileError(f"robot file larger than {MAX_FILE_BYTES} bytes")
-        try:
-            return bytes(source).decode("utf-8")
-        except UnicodeDecodeError:
-            raise RobotFileError("robot file is not UTF-8 text") from None
-    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source and os.path.exists(source)):
-        path = os.fspath(source)
-        # opened without blocking (a FIFO or a device would wait forever for a writer) and checked on the
-        # descriptor itself: only a regular file is read
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-        try:
-            st = os.fstat(fd)
-        except OSError:
-            os.close(fd)
-            raise
-        if not stat.S_ISREG(st.st_mode):
-            os.close(fd)
-            raise RobotFileError(f"{path}: not a regular file (a directory, FIFO or device), so not a robot file")
-        with os.fdopen(fd, "rb") as fh:
-            if st.st_size > MAX_FILE_BYTES:
-                raise RobotFileError(f"{path}: {st.st_size} bytes, larger than the {MAX_FILE_BYTES}-byte limit")
-            data = fh.read(MAX_FILE_BYTES + 1)
-        if len(data) > MAX_FILE_BYTES:
-            raise RobotFileError(f"{path}: larger than the {MAX_FILE_BYTES}-byte limit")
-        try:
-            return data.decode("utf-8")
-        except UnicodeDecodeError:
-            raise RobotFileError(f"{path}: not UTF-8 text") from None
-    if isinstance(source, str):
-        if len(source.encode()) > MAX_FILE_BYTES:
-            raise RobotFileError(f"robot file larger than {MAX_FILE_BYTES} bytes")
-        return source
-    raise RobotFileError(f"cannot read a robot file from a {type(source).__name__}")
+    data, path = read_source(source)
+    if isinstance(data, str):
+        return data
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise RobotFileError(f"{path}: not UTF-8 text" if path else "robot file is not UTF-8 text") from None
 
 
 def load_toml(source, where: str, allowed) -> dict:

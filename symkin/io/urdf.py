@@ -1,10 +1,12 @@
 r"""Serial chains from URDF files: data, never code.
 
-A URDF is read with :mod:`xml.etree.ElementTree` after refusing anything that
-could make the parser do more than read the text: a DTD or entity
-declaration (entity expansion, external entities), more than
-:data:`~symkin.io.grammar.MAX_FILE_BYTES` bytes, elements nested deeper
-than :data:`MAX_XML_DEPTH`. Numbers go through :func:`float` and a bound
+A URDF is read by :mod:`symkin.io.xml_text`, refusing anything that could
+make the parser do more than read the text: an encoding other than UTF-8
+as the XML parser decides it (UTF-16 or UTF-32, with or without a
+byte-order mark), a NUL character, a DTD or entity declaration (refused
+by :mod:`defusedxml` itself: entity expansion, external entities), more
+than :data:`~symkin.io.grammar.MAX_FILE_BYTES` bytes, elements nested
+deeper than :data:`MAX_XML_DEPTH`. Numbers go through :func:`float` and a bound
 (:data:`MAX_ABS_NUMBER`, finite, at most :data:`MAX_NUMBER_CHARS`
 characters, exponent within :data:`MAX_EXPONENT`) before they become exact
 rationals; nothing in the file is evaluated or sympified.
@@ -89,7 +91,6 @@ from __future__ import annotations
 
 import math
 import re
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import NamedTuple
@@ -100,8 +101,8 @@ from ..chain import SerialChain
 from ..model.joints import Fixed, Prismatic, Revolute, Step, transform
 from ..core.coordinates import Coordinate
 from ..errors import DHError
-from .grammar import MAX_FILE_BYTES, RobotFileError
-from .safe_text import read_text
+from .grammar import MAX_FILE_BYTES, RobotFileError, check_label
+from .xml_text import parse_xml, read_xml
 from ..model.joints import Mimic
 from ..spatial.rotations import rot_x, rot_y, rot_z
 from ..lazy import public
@@ -197,30 +198,6 @@ def _show(name) -> str:
 # XML and numbers
 # ---------------------------------------------------------------------------
 
-def _parse_xml(text: str):
-    if re.search(r"<!\s*(DOCTYPE|ENTITY)", text, re.IGNORECASE):
-        raise RobotFileError("URDF with a DTD or entity declarations is refused (entity expansion)")
-    parser = ET.XMLPullParser(events=("start", "end"))
-    root, depth, step = None, 0, 1 << 16
-    try:
-        for k in range(0, len(text), step):
-            parser.feed(text[k:k + step])
-            for event, elem in parser.read_events():
-                if event == "end":
-                    depth -= 1
-                    continue
-                depth += 1
-                root = elem if root is None else root
-                if depth > MAX_XML_DEPTH:
-                    raise RobotFileError(f"URDF elements nested deeper than {MAX_XML_DEPTH} (<{elem.tag}>)")
-        parser.close()
-    except ET.ParseError as exc:
-        raise RobotFileError(f"URDF is not well-formed XML: {exc}") from None
-    if root is None:
-        raise RobotFileError("URDF is empty: no <robot> element")
-    return root
-
-
 def _number(tok: str, where: str) -> sp.Rational:
     """The exact rational of a decimal, after bounding it as a float."""
     if len(tok) > MAX_NUMBER_CHARS:
@@ -314,6 +291,7 @@ def _names(elems, what):
         name = e.get("name")
         if name is None or not name.strip():
             raise RobotFileError(f"<{what}> number {i} has no name")
+        check_label(name, f"the name of <{what}> number {i}")
         if name in out:
             raise RobotFileError(f"two <{what}> elements are named {_show(name)}")
         out[name] = e
@@ -453,6 +431,11 @@ def _placement(j, jn, snapper):
     o = j.find("origin")
     xyz = _numbers(o.get("xyz", "0 0 0") if o is not None else "0 0 0", 3, f"joint {_show(jn)} origin xyz")
     rpy = _numbers(o.get("rpy", "0 0 0") if o is not None else "0 0 0", 3, f"joint {_show(jn)} origin rpy")
+    for x, text in rpy:
+        if abs(float(x)) > 2 * math.pi:  # URDF angles are radians: rpy="90 0 0" is degrees by mistake
+            raise RobotFileError(f"joint {_show(jn)} origin rpy = {_show(o.get('rpy'))}: {text} is larger than "
+                                 f"2*pi in magnitude, which looks like degrees; URDF angles are radians "
+                                 f"({text} degrees is {math.radians(float(text)):.6g})")
     xyz = snapper.vector(xyz, jn, "xyz", "length")
     rpy = snapper.vector(rpy, jn, "rpy", "angle")
     R = rot_z(rpy[2]) * rot_y(rpy[1]) * rot_x(rpy[0])
@@ -541,7 +524,8 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
     Raises
     ------
     RobotFileError
-        For a DTD or entity declaration, a file over the size, depth, joint
+        For a file that is not UTF-8 (UTF-16, UTF-32) or holds a NUL, a DTD
+        or entity declaration, a file over the size, depth, joint
         or link limits (module docstring), malformed XML, an empty
         ``<robot>`` or unexpanded xacro, a nameless or duplicate link or
         joint, a joint whose link is missing, a loop, two root links, a
@@ -562,7 +546,7 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
     symkin.RobotFileError: tip 'nowhere' is not a link of this URDF (links: 'a')
     """
     snapper = _Snapper(_snap_tolerance(snap, snap_pi, tol))
-    root = _parse_xml(read_text(source))
+    root = parse_xml(*read_xml(source), MAX_XML_DEPTH)
     if root.tag != "robot":
         raise RobotFileError(f"URDF root element must be <robot>, not <{str(root.tag)[:40]}>")
     links, joints, child_of, children, root_link = _tree(root)
@@ -573,6 +557,6 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
     place = {jn: i for i, jn in enumerate(order)}
     rank = {"xyz": 0, "rpy": 1, "axis": 2, "mimic offset": 3}
     snapped = sorted(snapper.changes, key=lambda c: (place[c.joint], rank[c.field.split("[")[0]], c.field))
-    return URDFChain(steps, root.get("name", "urdf-robot"), snapped=tuple(snapped))
+    return URDFChain(steps, check_label(root.get("name", "urdf-robot"), "the <robot> name"), snapped=tuple(snapped))
 
 public(URDFChain, from_urdf)  # symkin.URDFChain …: reprs and pickles name no internal module

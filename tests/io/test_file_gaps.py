@@ -66,3 +66,17 @@ def test_a_robot_path_with_a_newline_is_read_as_a_path(tmp_path):
     assert chain.name == "from the file"
     from symkin.cli import _load
     assert _load(str(path), None).name == "from the file"
+
+
+URDF = """<?xml version="1.0"?>
+<robot name="r"><link name="base"/><link name="l1"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.1" rpy="{rpy}"/><axis xyz="0 0 1"/></joint></robot>"""
+
+
+def test_urdf_rpy_in_degrees_is_refused():
+    from symkin.io.urdf import from_urdf
+    with pytest.raises(RobotFileError, match=r"rpy = '90 0 0': 90 is larger than 2\*pi .*looks like degrees.*"
+                                             r"90 degrees is 1.5708"):
+        from_urdf(URDF.format(rpy="90 0 0"))  # before: a rotation of 90 rad about x
+    assert from_urdf(URDF.format(rpy="1.5708 0 -6.2")).dof == 1  # radians within 2*pi: fine
