@@ -34,6 +34,7 @@ __all__ = [
     "SingularConfigurationError",
     "RobotFileError",
     "CompileError",
+    "SizeLimitError",
 ]
 
 
@@ -103,6 +104,15 @@ class RobotFileError(SymkinError, ValueError):
 
 class CompileError(SymkinError, RuntimeError):
     """The C backend could not compile, cache or load the generated code."""
+
+
+class SizeLimitError(SymkinError, ValueError):
+    """A symbolic stage stopped before work that would run for minutes: its input is past a size bound.
+
+    The message names the stage (simplification, determinant, factoring,
+    singular set, document), the size and the bound, and what to do
+    instead (the program form, a numeric search).
+    """
 
 
 for _name in __all__:  # NumPy's set_module: tracebacks, reprs and pickles name symkin.X, not this module

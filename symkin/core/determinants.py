@@ -33,11 +33,11 @@ import itertools
 import numpy as np
 import sympy as sp
 
-from .simplification import simplify as _simplify
+from .simplification import MAX_SIMPLIFY_OPS, check_size, simplify as _simplify
 from ..errors import InputError
 
 __all__ = ["block_det", "maximal_minors", "factor_pieces", "generic_rank", "numeric_samples", "RANK_TOL",
-           "RANK_SAMPLES", "RANK_SEED"]
+           "RANK_SAMPLES", "RANK_SEED", "MAX_DET_OPS"]
 
 #: Relative tolerance of :func:`generic_rank`: a singular value at most ``RANK_TOL`` times the largest
 #: counts as zero. Exact dependence leaves round-off (~1e-16) there; independent rows of an arm at a random
@@ -47,6 +47,11 @@ RANK_TOL = 1e-9
 RANK_SAMPLES = 2
 #: Seed of those configurations (fixed: the same matrix always gives the same answer).
 RANK_SEED = 20261222
+#: Largest dense block, in operations summed over its entries, whose determinant is expanded. A
+#: determinant of n × n entries has up to n! products of n entries: the catalogue's compact Jacobians
+#: (a wrist centre splits them in 3 × 3 blocks) stay below 1,200; a URDF arm with six decimal-angle
+#: joints has 3,600 and its first 3 × 3 minors already pass :data:`MAX_SIMPLIFY_OPS`.
+MAX_DET_OPS = 2_500
 
 
 # ---------------------------------------------------------------------------
@@ -75,6 +80,8 @@ def block_det(A):
         h = n // 2
         if A[:h, h:].is_zero_matrix or A[h:, :h].is_zero_matrix:
             return block_det(A[:h, :h]) * block_det(A[h:, h:])
+    if n > 2:
+        check_size(A, f"determinant of a dense {n}x{n} block", None, total=MAX_DET_OPS)
     return _sparse_det(A)
 
 
@@ -125,6 +132,8 @@ def maximal_minors(A) -> tuple:
     m, n = A.shape
     if n < m:
         raise InputError(f"maximal_minors needs at least as many columns as rows, got {m}x{n}")
+    if m > 2:
+        check_size(A, f"maximal minors of a {m}x{n} matrix", None, total=MAX_DET_OPS)
     zero = [[A[i, j] == 0 for j in range(n)] for i in range(m)]
     memo: dict = {}
 
@@ -181,7 +190,9 @@ def factor_pieces(d):
         return sp.Mul(*[factor_pieces(f) for f in d.args])
     if isinstance(d, sp.Pow):
         return factor_pieces(d.base) ** d.exp
-    return sp.factor(_simplify(d, group=None))
+    piece = _simplify(d, group=None)
+    check_size(piece, "factoring", MAX_SIMPLIFY_OPS)
+    return sp.factor(piece)
 
 
 # ---------------------------------------------------------------------------

@@ -351,7 +351,73 @@ def _simplify_scalar(expr, group):
     return _group(terms, group)
 
 
-def simplify(expr, group: str | None = "rates"):
+#: Largest expression, in operations (:func:`sympy.count_ops`), that :func:`simplify` takes on.
+#: Measured on one core: the largest Jacobian entry of the catalogue's arms has 170, and simplifies in
+#: 0.02 s; a general symbolic 6R's (every alpha, a, d a symbol) has 2,049 in its last frame (0.7 s), and
+#: 5,300-5,600 seen from frames 2-4 (0.5-14 s each, 36 of them). Past the bound the work would run for
+#: minutes: :class:`~symkin.SizeLimitError` instead, saying what to do.
+MAX_SIMPLIFY_OPS = 4_000
+#: Largest matrix, in operations summed over its entries, that :func:`simplify` takes on. The catalogue's
+#: Jacobians have at most 1,200 in their own frames and 10,300 in {0} (a 7-axis arm: 1 s); a general
+#: symbolic 6R's has 8,900 in its last frame (about 5 s) and 28,000-37,000 in frames 2-4 (minutes).
+MAX_SIMPLIFY_TOTAL = 20_000
+
+#: What to do when a closed form is too large, said by every stage that stops.
+SIZE_ADVICE = ("derive the program form instead (form='program'; symkin derive --form program), which "
+               "grows linearly with the chain")
+
+
+def check_size(expr, stage: str, limit: int | None, advice: str = SIZE_ADVICE, total: int | None = None) -> int:
+    """The operations of ``expr`` (the largest entry of a matrix), or :class:`~symkin.SizeLimitError` past ``limit``.
+
+    Parameters
+    ----------
+    expr : sympy expression or Matrix
+    stage : str
+        The stage that would work on it, for the message ("simplification").
+    limit : int or None
+        The bound; None checks nothing.
+    advice : str, optional
+        What to do instead, for the message.
+    total : int, optional
+        A bound on the operations summed over a matrix's entries.
+
+    Returns
+    -------
+    int
+        The operations counted.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin.core.simplification import check_size
+    >>> x = sp.Symbol("x")
+    >>> check_size(sp.sin(x) + x**2, "simplification", 10)
+    3
+    >>> check_size(sum(sp.sin(k * x) for k in range(1, 9)), "simplification", 10, "shorten it")
+    Traceback (most recent call last):
+    ...
+    symkin.SizeLimitError: simplification: an expression of 22 operations is past the bound of 10 (the work would grow far faster than its size); shorten it
+    """
+    if limit is None and total is None:
+        return 0
+    from ..errors import SizeLimitError
+
+    entries = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
+    counts = [sp.count_ops(e) for e in entries]
+    ops = max(counts, default=0)
+    if limit is not None and ops > limit:
+        raise SizeLimitError(f"{stage}: an expression of {ops} operations is past the bound of {limit} "
+                             f"(the work would grow far faster than its size); {advice}")
+    if total is not None and sum(counts) > total:
+        what = (f"a matrix of {sum(counts)} operations (over its {len(counts)} entries)"
+                if isinstance(expr, sp.MatrixBase) else f"an expression of {sum(counts)} operations")
+        raise SizeLimitError(f"{stage}: {what} is past the bound of {total} (the work would grow far faster "
+                             f"than its size); {advice}")
+    return ops
+
+
+def simplify(expr, group: str | None = "rates", max_ops: int | None = None):
     """Compact form of a kinematic expression, fast.
 
     Steps, all in sparse polynomial arithmetic on the expanded terms:
@@ -375,6 +441,16 @@ def simplify(expr, group: str | None = "rates"):
     ----------
     expr : sympy expression or Matrix
     group : {"rates", "terms", None}
+    max_ops : int, optional
+        The largest expression (operations, the largest entry of a matrix)
+        taken on; default :data:`MAX_SIMPLIFY_OPS`, and
+        :data:`MAX_SIMPLIFY_TOTAL` for a matrix, read when called;
+        ``math.inf`` lifts both.
+
+    Raises
+    ------
+    SizeLimitError
+        Past ``max_ops``, before any work, saying to take the program form.
 
     References
     ----------
@@ -390,6 +466,8 @@ def simplify(expr, group: str | None = "rates"):
     >>> simplify(l1*dot(t2)*(sin(t2)*cos(t3) + cos(t2)*sin(t3)) + l2*sin(t3)*dot(t2))
     (l_1*sin(theta_2 + theta_3) + l_2*sin(theta_3))*theta_2_dot
     """
+    check_size(expr, "simplification", MAX_SIMPLIFY_OPS if max_ops is None else max_ops,
+               total=MAX_SIMPLIFY_TOTAL if max_ops is None else None)
     if isinstance(expr, sp.MatrixBase):
         return sp.ImmutableMatrix(expr.rows, expr.cols, [_simplify_scalar(e, group) for e in expr])
     return _simplify_scalar(expr, group)

@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .determinants import block_det, factor_pieces, maximal_minors  # noqa: F401 (moved there; importable here)
+from .simplification import MAX_SIMPLIFY_OPS, check_size
 from ..errors import InputError
 from ..lazy import public
 
@@ -327,6 +328,32 @@ def factors_of(d):
     return out
 
 
+#: What to do where a singular set is too large to derive in closed form.
+NUMERIC_SEARCH = ("look for singular configurations numerically instead: the smallest singular value or the "
+                  "manipulability (symkin.kinematics.statics.manipulability) of "
+                  "chain.jacobian(form='program').lambdify() at sampled configurations, e.g. over a grid with "
+                  "symkin.numeric.sweep.sweep")
+
+
+def size_refusal(exc, name: str = "", stage: str | None = None):
+    """The singular set's :class:`~symkin.SizeLimitError`: the stage that stopped, and the numeric search instead.
+
+    Examples
+    --------
+    >>> from symkin import SizeLimitError
+    >>> from symkin.core.singular_sets import size_refusal
+    >>> e = size_refusal(SizeLimitError("simplification: 9000 operations; derive the program form instead"),
+    ...                  "arm: ", "the determinant")
+    >>> str(e)[:95]
+    'arm: the singular set is not derived in closed form (the determinant: simplification: 9000 oper'
+    """
+    from ..errors import SizeLimitError
+
+    detail = str(exc).split("; derive the program form instead")[0]
+    where = f"{stage}: " if stage else ""
+    return SizeLimitError(f"{name}the singular set is not derived in closed form ({where}{detail}); {NUMERIC_SEARCH}")
+
+
 def split_factors(det, angles=None, factored: bool = False) -> tuple[tuple, tuple]:
     """``(conditions, dropped)``: the vanishing factors of ``det`` and those that cannot vanish.
 
@@ -354,6 +381,8 @@ def split_factors(det, angles=None, factored: bool = False) -> tuple[tuple, tupl
     if det == 0:
         return (Singularity(sp.S.Zero, 1, (), None),), ()
     angles = set(det.free_symbols if angles is None else angles)
+    if not factored:
+        check_size(det, "factoring", MAX_SIMPLIFY_OPS)
     factors = factors_of(det) if factored else sp.factor_list(det)[1]
     out, dropped = [], []
     for f, m in factors:

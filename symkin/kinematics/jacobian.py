@@ -57,13 +57,13 @@ from functools import partial
 
 import sympy as sp
 
-from ..errors import DependentRowsError, InputError, InputTypeError
+from ..errors import DependentRowsError, InputError, InputTypeError, SizeLimitError
 from ..core.coordinates import rate_coefficients
 from ..core.results import FrameVector, MatrixResult
 from ..spatial.rotations import as_vector3
 from ..core.simplification import CHAIN, matmul, simplify_with
 from ..core.determinants import generic_rank
-from ..core.singular_sets import SingularSet, split_factors
+from ..core.singular_sets import SingularSet, size_refusal, split_factors
 from ..model.chain_model import ChainModel
 from .tasks import (MAX_MINORS, ROW_NAMES, default_task, describe_determinant, describe_rows,
                     gram_redundant, row_indices, samples, task_determinant, task_rows)
@@ -378,22 +378,31 @@ def _closed(chain, frame, point, link, simplify, task) -> Jacobian:
     j = chain.check_index(frame)
     p = sp.ImmutableMatrix.zeros(3, 1) if point is None else as_vector3(point, "point")
     names = ROW_NAMES if task is None else task_rows(task)
+    simp = partial(simplify_with, chain.simplifier if simplify == CHAIN else simplify)
+    M = _raw(chain, j, N, p if point is not None else None, names if task is not None else None)
+    try:
+        M = sp.ImmutableMatrix(simp(sp.ImmutableMatrix(M)))
+    except SizeLimitError as exc:
+        raise SizeLimitError(f"{chain.name}: the closed-form Jacobian in frame {{{j}}}: {exc}") from None
+    default, _ = default_task(M, names)
+    return Jacobian.make(M, coordinates=chain.coordinates, frame=j, link=N, point=p, chain=chain,
+                            row_names=names, task=default)
+
+
+def _raw(chain, j, N, p, names) -> sp.Matrix:
+    """The Jacobian's rows before simplification: rate coefficients of link N's velocities, seen from {j}."""
     vel = link_velocities(chain)[N]
     rates = chain.rates
-    simp = partial(simplify_with, chain.simplifier if simplify == CHAIN else simplify)
-    v = vel.v + vel.omega.cross(p) if point is not None else vel.v
+    v = vel.v + vel.omega.cross(p) if p is not None else vel.v
     Jv = rate_coefficients(v, rates)
     Jw = rate_coefficients(vel.omega, rates)
     if j != N:
         R = chain.rotation(N, j)
         Jv, Jw = matmul(R, Jv), matmul(R, Jw)
     M = sp.Matrix.vstack(Jv, Jw)
-    if task is not None:
+    if names is not None:
         M = M.extract([ROW_NAMES.index(r) for r in names], list(range(M.cols)))
-    M = sp.ImmutableMatrix(simp(sp.ImmutableMatrix(M)))
-    default, _ = default_task(M, names)
-    return Jacobian.make(M, coordinates=chain.coordinates, frame=j, link=N, point=p, chain=chain,
-                            row_names=names, task=default)
+    return M
 
 
 def _dependent_note(J, A, names) -> str:
@@ -486,7 +495,11 @@ def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
      'sin(theta_5) = 0  (theta_5 = 0, pi)']
     """
     _refuse_too_many_minors(J, task, rows)
-    J = _as_jacobian(J)
+    name = f"{J.name}: " if isinstance(J, ChainModel) else ""
+    try:
+        J = _as_jacobian(J)
+    except SizeLimitError as exc:
+        raise size_refusal(exc, name) from None
     A, names = J._task_matrix(task, rows)
     coords = J.coordinates
     r = J._generic_rank(A, names)
@@ -494,7 +507,10 @@ def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
         raise DependentRowsError(f"{describe_determinant(A, J._rows_text(names))}: {_dependent_advice(J)} "
                                  f"(rank {r} < {min(A.shape)} in every configuration, so the determinant is "
                                  "identically zero and names no singular set)")
-    d, how = J._cached_determinant(A, names, False)
+    try:
+        d, how = J._cached_determinant(A, names, False)
+    except SizeLimitError as exc:
+        raise size_refusal(exc, name, f"the determinant of {A.rows}x{A.cols} task rows") from None
     if not isinstance(d, tuple):
         conds, dropped = split_factors(d, coords, factored=True)
         method = "det" if A.rows == A.cols else "gram"
@@ -518,6 +534,11 @@ def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
     return SingularSet(conds + fams, task=names, method="minors", determinant=det, exact=False,
                        description=how, minors=d, frame=J.frame)
 
+
+#: Largest raw (unsimplified) Jacobian, in operations over its entries, that :func:`compact_jacobian` tries
+#: in a middle frame: the catalogue's have at most 4,400 there; a URDF arm with six decimal-angle joints
+#: 15,000 (30 s to simplify, and too large for a determinant anyway); the last frame is the fallback.
+COMPACT_RAW_OPS = 10_000
 
 def _refuse_too_many_minors(chain, task, rows) -> None:
     """Before any closed form of a long chain: refuse a default task that needs more than MAX_MINORS minors.
@@ -556,12 +577,24 @@ def compact_jacobian(chain) -> Jacobian:
     N = chain.n_frames
     middle = chain.dof // 2
     candidates = sorted({min(max(j, 0), N) for j in (middle - 1, middle, middle + 1)})
-    best = None
-    for j in candidates:
-        J = jacobian(chain, frame=j)
+    best, stopped = None, None
+    for j in candidates + ([N] if N not in candidates else []):
+        if j == N and best is not None:
+            break  # the last frame is only the fallback where the middle ones are too large
+        if j != N:  # seen from a middle frame, a large Jacobian may simplify slowly: judge it raw first
+            raw = sum(sp.count_ops(e) for e in _raw(chain, j, N, None, None))
+            if raw > COMPACT_RAW_OPS:
+                continue
+        try:
+            J = jacobian(chain, frame=j)
+        except SizeLimitError as exc:  # too large seen from there: another frame may do
+            stopped = exc
+            continue
         ops = sp.count_ops(J.matrix)
         if best is None or ops < best[0]:
             best = (ops, J)
+    if best is None:
+        raise stopped
     return best[1]
 
 

@@ -38,7 +38,7 @@ import sympy as sp
 from ..core.results import FrameVector
 from ..core.simplification import CHAIN, matmul, simplify_with
 from ..core.simplification import simplify as _simplify
-from ..errors import InputError
+from ..errors import InputError, SizeLimitError
 from ..model.form import resolve_form
 from ..model.store import store_of
 from ..lazy import public
@@ -178,19 +178,40 @@ class LinkVelocities(FrameSequence):
         the form of a derivative of a position (the lecture's eq. 18).
         """
         j = self._chain.check_index(j)
-        simp = self._simplify if self._simplify is not _DEFAULT else partial(_simplify, group=group)
-        out = []
-        for e in self._entries:
-            if e.described_in == j:
-                out.append(e)
-                continue
-            R = self._chain.rotation(e.described_in, j)  # from the frame it is described in
-            w = matmul(R, e.omega)
-            v = matmul(R, e.v)
-            if simp is not None:
-                w, v = simp(w), simp(v)
-            out.append(FrameVelocity(e.frame, sp.ImmutableMatrix(w), sp.ImmutableMatrix(v), j, self._chain))
+        out = [self.described(e.frame, j, group) for e in self._entries]
         return LinkVelocities(self._chain, out, j, self._simplify)
+
+    def described(self, i: int, j: int, group: str | None = "terms") -> FrameVelocity:
+        """Link ``i``'s velocities described in frame {j} alone (what :meth:`in_frame` does for every link).
+
+        Raises
+        ------
+        SizeLimitError
+            Where the closed form is too large to simplify, naming the link
+            and the frame.
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> v = robots.planar_2r().link_velocities()
+        >>> v.described(2, 0).omega.T
+        Matrix([[0, 0, theta_1_dot + theta_2_dot]])
+        """
+        e = self[i]
+        j = self._chain.check_index(j)
+        if e.described_in == j:
+            return e
+        simp = self._simplify if self._simplify is not _DEFAULT else partial(_simplify, group=group)
+        R = self._chain.rotation(e.described_in, j)  # from the frame it is described in
+        w = matmul(R, e.omega)
+        v = matmul(R, e.v)
+        if simp is not None:
+            try:
+                w, v = simp(w), simp(v)
+            except SizeLimitError as exc:
+                raise SizeLimitError(f"{self._chain.name}: the closed-form velocities of link {i} described in "
+                                     f"frame {{{j}}}: {exc}") from None
+        return FrameVelocity(e.frame, sp.ImmutableMatrix(w), sp.ImmutableMatrix(v), j, self._chain)
 
     def base(self) -> "LinkVelocities":
         """Velocities described in {0} (``{}^0ω_i``, ``{}^0V_i``)."""
@@ -298,7 +319,10 @@ def _outward(chain, simplify, progress, max_ops) -> LinkVelocities:
             v = matmul(RB.T, v + w.cross(pB))
             w = matmul(RB.T, w)
         if simp is not None:
-            w, v = simp(sp.ImmutableMatrix(w)), simp(sp.ImmutableMatrix(v))
+            try:
+                w, v = simp(sp.ImmutableMatrix(w)), simp(sp.ImmutableMatrix(v))
+            except SizeLimitError as exc:
+                raise SizeLimitError(f"{chain.name}: the closed-form velocities of link {i}: {exc}") from None
         w, v = sp.ImmutableMatrix(w), sp.ImmutableMatrix(v)
         if max_ops is not None and i > 3:
             ops = sp.count_ops(list(w) + list(v))

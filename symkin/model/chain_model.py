@@ -50,7 +50,7 @@ import sympy as sp
 from ..core.coordinates import Coordinate
 from ..core.simplification import matmul
 from ..core.simplification import simplify as _simplify
-from ..errors import DHError, FrameIndexError, InputTypeError
+from ..errors import DHError, FrameIndexError, InputTypeError, SizeLimitError
 from .dh import dh_link
 from .joints import Prismatic, Revolute, Step, rotation_part, transform, translation_part
 from .store import SLOT, store_of
@@ -163,7 +163,12 @@ class ChainModel:
         return self._simp(M)
 
     def _simp(self, M):
-        return M if self.simplifier is None else sp.ImmutableMatrix(self.simplifier(sp.ImmutableMatrix(M)))
+        if self.simplifier is None:
+            return M
+        try:
+            return sp.ImmutableMatrix(self.simplifier(sp.ImmutableMatrix(M)))
+        except SizeLimitError as exc:
+            raise SizeLimitError(f"{self.name}: the closed-form frame transforms: {exc}") from None
 
     @classmethod
     def from_dh(cls, rows: Sequence[Mapping], convention: str = "modified", name: str = "chain",

@@ -37,9 +37,15 @@ from ..output import printable, write_text
 from .layout import Layout, Row
 from .markdown import escape_markdown, inline_math, markdown_math
 from ..core.latex import LectureLatexPrinter, as_printable, escape_text
+from ..core.simplification import check_size
 from .tex_width import tex_width
 from ..errors import InputError, InputTypeError
 from ..lazy import public
+
+#: Largest right-hand side, in operations (summed over a matrix), that a document typesets: the
+#: catalogue's largest (a 7-axis arm's Jacobian in {0}) has about 10,000, the bounded stages before
+#: a document (:data:`symkin.core.simplification.MAX_SIMPLIFY_TOTAL`) give at most 20,000.
+MAX_DOCUMENT_OPS = 40_000
 
 #: Between two rows of an ``align``: ``\relax`` ends the look-ahead of ``\\``
 #: for ``*`` or ``[<dimension>]``, so a row can begin with anything.
@@ -212,6 +218,9 @@ class Derivation:
         ------
         TypeError
             If ``rhs`` cannot be printed or ``lhs`` is not a string.
+        SizeLimitError
+            If ``rhs`` is past :data:`MAX_DOCUMENT_OPS` operations: pages of
+            one expression that nobody reads, and minutes to lay out.
         """
         if not isinstance(lhs, str):
             raise InputTypeError(f"the left-hand side must be a LaTeX string, not {type(lhs).__name__}")
@@ -220,6 +229,9 @@ class Derivation:
         rhs = as_printable(rhs)
         if isinstance(rhs, sp.MatrixBase):
             rhs = getattr(rhs, "matrix", rhs)
+        if isinstance(rhs, (sp.Basic, sp.MatrixBase)):
+            check_size(rhs, "document", None, "show the program form instead (form='program'), whose document "
+                       "lists its named steps", total=MAX_DOCUMENT_OPS)
         notes = None if note is None else _parts(note, "note")
         if not self._blocks or not isinstance(self._blocks[-1], _Group):
             self._blocks.append(_Group())

@@ -268,7 +268,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     N = chain.n_frames
     j = 0 if frame is None else chain.check_index(frame)
     if j != N:
-        described = vel.in_frame(j)[N]
+        described = vel.described(N, j)
         doc.heading(["Last frame described in frame ", _frame(chain, j)],
                     plain=f"Last frame described in frame {{{chain.frame_label(j)}}}")
         lab = chain.frame_label(N)
@@ -317,7 +317,7 @@ def _jacobian_sections(doc, chain, what, frame):
     N = chain.n_frames
     j = 0 if frame is None else chain.check_index(frame)
     if what == "jacobian":
-        J = chain.jacobian(frame=j)
+        J = chain.jacobian(frame=j, form="closed")  # this section shows closed forms (auto may take a program)
         doc.heading(["Geometric Jacobian ", _J_ROWS, " of frame ", _frame(chain, N), ", described in frame ",
                      _frame(chain, j)])
         name = quantity("J", ref=chain.frame_label(j))
@@ -370,7 +370,7 @@ def _jacobian_sections(doc, chain, what, frame):
     doc.heading(["Joint torques and forces for a wrench ", Tex(r"\mathcal{F} = [\mathbf{f};\ \mathbf{n}]",
                                                                "F = [f; n]"),
                  " at the origin of frame ", _frame(chain, N), ", described in frame ", _frame(chain, j)])
-    tj = chain.joint_forces(f, n, frame=j, method="jacobian")
+    tj = chain.joint_forces(f, n, frame=j, method="jacobian", form="closed")
     tp = chain.joint_forces(f, n, frame=j, method="propagation")
     doc.paragraph(["By the transpose of the Jacobian, ",
                    Tex(r"\tau = [J]^{T}\,\mathcal{F}", "tau = J^T F"), ":"])
