@@ -37,7 +37,7 @@ import unicodedata
 
 import sympy as sp
 from sympy.printing.conventions import split_super_sub
-from sympy.printing.latex import LatexPrinter, translate
+from sympy.printing.latex import LatexPrinter, accepted_latex_functions, translate
 
 from .coordinates import Coordinate
 from ..errors import InputError, InputTypeError
@@ -284,6 +284,10 @@ def compact_index(arg) -> str | None:
     return "".join(idx)
 
 
+#: Function names SymPy's printer writes as a command of its own (``\cos``, ``\sinh``).
+_SYMPY_FUNCTION_WORDS = frozenset(accepted_latex_functions)
+
+
 class SafeLatexPrinter(LatexPrinter):
     r"""``sympy``'s LaTeX printer, except that symbol names are printed safely.
 
@@ -313,6 +317,13 @@ class SafeLatexPrinter(LatexPrinter):
     def _print_Symbol(self, expr, style="plain"):
         given = self._settings["symbol_names"].get(expr)
         return given if given is not None else name_latex(expr.name, style)
+
+    def _hprint_Function(self, func: str) -> str:
+        # an undefined function's name (sympy.Function("f_1")) is a name like a symbol's: made safe the same
+        # way; SymPy's own functions (cos, sinh, ...) keep their commands
+        if func in _SYMPY_FUNCTION_WORDS:
+            return super()._hprint_Function(func)
+        return name_latex(func)
 
     def _print_Coordinate(self, expr):
         """As ``Coordinate._latex`` (``\\dot{\\theta}_{1}``), with every part of the name escaped."""

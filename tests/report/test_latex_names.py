@@ -105,3 +105,13 @@ equations = ["cos(theta) + cos(phi) - 1"]
 '''
     with pytest.raises(RobotFileError, match="200000 characters long"):
         from_mechanism_toml(mech)
+
+
+def test_an_undefined_function_name_is_printed_like_a_symbol_name():
+    """Before: sympy.Function(r"\\href{javascript:...}{x}") printed its name raw (Python API only)."""
+    import sympy as sp
+    from symkin.core.latex import latex
+    x = sp.Symbol("x")
+    tex = latex(sp.Function(r"\href{javascript:alert(1)}{x}")(x) + sp.Function(r"\input{/etc/passwd}")(x))
+    assert "\\href" not in tex and "\\input" not in tex and "\\backslash{}href" in tex
+    assert latex(sp.Function("f_1")(x)) == r"f_{1}{\left(x \right)}"
