@@ -306,11 +306,10 @@ def _robot(target: str, tip: str | None, snap: bool = True):
 
 def _urdf_links(path):
     """``(links, leaves)`` of a URDF that :func:`symkin.io.robot_file.from_urdf` has already accepted."""
-    import xml.etree.ElementTree as ET
+    from .io.urdf import MAX_XML_DEPTH
+    from .io.xml_text import parse_xml, read_xml
 
-    from .io.safe_text import read_text
-
-    root = ET.fromstring(read_text(pathlib.Path(path)))
+    root = parse_xml(*read_xml(pathlib.Path(path)), MAX_XML_DEPTH)  # read again: as hardened as the first time
     links = [l.get("name") for l in root.findall("link")]
     parents = {p.get("link") for p in root.findall("joint/parent")}
     return links, [l for l in links if l not in parents]

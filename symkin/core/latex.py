@@ -286,6 +286,8 @@ def compact_index(arg) -> str | None:
 
 #: Function names SymPy's printer writes as a command of its own (``\cos``, ``\sinh``).
 _SYMPY_FUNCTION_WORDS = frozenset(accepted_latex_functions)
+#: A function name of letters, digits and underscores: SymPy prints it safely (\operatorname{atan}_{2}).
+_PLAIN_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
 
 
 class SafeLatexPrinter(LatexPrinter):
@@ -321,7 +323,7 @@ class SafeLatexPrinter(LatexPrinter):
     def _hprint_Function(self, func: str) -> str:
         # an undefined function's name (sympy.Function("f_1")) is a name like a symbol's: made safe the same
         # way; SymPy's own functions (cos, sinh, ...) keep their commands
-        if func in _SYMPY_FUNCTION_WORDS:
+        if func in _SYMPY_FUNCTION_WORDS or _PLAIN_NAME.fullmatch(func):  # SymPy's form is safe for these
             return super()._hprint_Function(func)
         return name_latex(func)
 

@@ -474,8 +474,9 @@ def parse_expr(text, symbols: Mapping | None = None, where: str = "expression",
                 if take() != ("op", ")"):
                     raise RobotFileError(f"{where}: missing ')' in {shown}")
                 value = functions[val](inner)
-                if value.has(sp.I):
-                    raise RobotFileError(f"{where}: {val}({inner}) is not real (it is {value}) in {shown}")
+                if value.has(sp.I) or (val == "sqrt" and inner.is_extended_negative is True):
+                    why = f"it is {value}" if value.has(sp.I) else f"{inner} is negative"
+                    raise RobotFileError(f"{where}: {val}({inner}) is not real ({why}) in {shown}")
                 return value, min(deg, 1), 1
             if val == "pi":
                 return sp.pi, 1, 1

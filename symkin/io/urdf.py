@@ -432,7 +432,7 @@ def _placement(j, jn, snapper):
     xyz = _numbers(o.get("xyz", "0 0 0") if o is not None else "0 0 0", 3, f"joint {_show(jn)} origin xyz")
     rpy = _numbers(o.get("rpy", "0 0 0") if o is not None else "0 0 0", 3, f"joint {_show(jn)} origin rpy")
     for x, text in rpy:
-        if abs(float(x)) > 2 * math.pi:  # URDF angles are radians: rpy="90 0 0" is degrees by mistake
+        if abs(float(x)) > 2 * math.pi + 1e-3:  # radians (6.2832, 2 pi rounded, is fine): "90 0 0" is degrees
             raise RobotFileError(f"joint {_show(jn)} origin rpy = {_show(o.get('rpy'))}: {text} is larger than "
                                  f"2*pi in magnitude, which looks like degrees; URDF angles are radians "
                                  f"({text} degrees is {math.radians(float(text)):.6g})")

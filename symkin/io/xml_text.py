@@ -174,7 +174,9 @@ def read_xml(source) -> tuple[str, str]:
                              f"(convert it, {convert})")
     declaration = _DECLARATION.match(data, bom)
     declared = declaration and (declaration.group(1) or declaration.group(2))
-    if declared is not None and declared.lower() != b"utf-8":
+    # an ASCII-only file reads the same in any ASCII-compatible encoding it declares (us-ascii, ISO-8859-1)
+    wide = declared is not None and declared.lower().startswith((b"utf-16", b"utf-32", b"ucs", b"utf16", b"utf32"))
+    if declared is not None and declared.lower() not in (b"utf-8", b"utf8") and (wide or not data.isascii()):
         raise RobotFileError(f"{prefix}URDF declares encoding "
                              f"{show_text(declared.decode('ascii', 'backslashreplace'))} in its XML declaration, "
                              "not UTF-8: robot files must be UTF-8 (convert it and declare encoding=\"UTF-8\")")

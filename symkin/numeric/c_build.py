@@ -264,10 +264,14 @@ def _compile(d: str, dfd: int, modname: str, source: str, include_dirs=()) -> tu
                            f"set SYMKIN_CACHE to a writable directory of your own, or {NO_C}") from None
     build = None
     try:
-        build = tempfile.mkdtemp(prefix="symkin-build-")  # private (0o700), outside the cache
         src, out = modname + ".c", modname + EXT_SUFFIX
-        with open(os.path.join(build, src), "w", encoding="utf-8") as fh:
-            fh.write(source)
+        try:
+            build = tempfile.mkdtemp(prefix="symkin-build-")  # private (0o700), outside the cache
+            with open(os.path.join(build, src), "w", encoding="utf-8") as fh:
+                fh.write(source)
+        except OSError as exc:
+            raise CompileError(f"cannot write the C source to a temporary directory ({tempfile.gettempdir()!r}: "
+                               f"{exc.strerror or exc}); set TMPDIR to a writable directory, or {NO_C}") from None
         include = sysconfig.get_paths()["include"]
         obj = modname + ".o"
         steps = ([cc, *C_COMPILE_FLAGS, f"-I{include}", *(f"-I{i}" for i in include_dirs), "-c", src, "-o", obj],
@@ -291,13 +295,22 @@ def _compile(d: str, dfd: int, modname: str, source: str, include_dirs=()) -> tu
         if not data:
             raise CompileError(f"the C compiler {cc!r} reported success but wrote no module")
         digest = hashlib.sha256(data).hexdigest()
+        if os.fstat(tmp_fd).st_nlink == 0:  # a compile of over an hour: another process took it for stale
+            os.close(tmp_fd)
+            tmp_fd = None
+            tmp_name, tmp_fd = claim_temporary(dfd)
         write_all(tmp_fd, data)
         os.close(tmp_fd)
         tmp_fd = None
         name = place(dfd, modname, tmp_name, digest)
         write_record(dfd, modname, f"{digest}  {name}\n")
         fd = open_in(dfd, name)
-        if hashlib.sha256(read_all(fd)).hexdigest() != digest:  # only this user can write here
+        try:
+            same = hashlib.sha256(read_all(fd)).hexdigest() == digest  # only this user can write here
+        except BaseException:
+            os.close(fd)
+            raise
+        if not same:
             os.close(fd)
             raise CompileError(f"the module just written to the C cache {short_path(d)!r} changed before it was "
                                f"loaded; is another process of yours writing there?")

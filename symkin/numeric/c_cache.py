@@ -356,32 +356,42 @@ def _unused_proc_path(fd: int, extra: list) -> str | None:
 
     The dynamic loader matches a library's name before its file: a name
     loaded before (a descriptor number since reused) would give back that
-    earlier library. Duplicates of ``fd`` are taken until a fresh number
-    comes up; the extra ones are appended to ``extra`` for the caller to
-    close. None where there is no ``/proc/self/fd``.
+    earlier library. Where ``fd``'s number was used, one duplicate is taken
+    with a number above every one used (``F_DUPFD_CLOEXEC``) and appended to
+    ``extra`` for the caller to close. None where there is no
+    ``/proc/self/fd``, or no such number is left (the process's descriptor
+    limit): the caller then loads a private copy.
     """
     if not os.path.isdir("/proc/self/fd"):
         return None
-    n = fd
+    import fcntl
+
     with _PROC_GUARD:  # loads of different modules may run in several threads at once
-        while f"/proc/self/fd/{n}" in _PROC_NAMES_USED:
-            n = os.dup(fd)
+        n = fd
+        if n in _PROC_NAMES_USED:
+            try:
+                n = fcntl.fcntl(fd, fcntl.F_DUPFD_CLOEXEC, max(_PROC_NAMES_USED) + 1)
+            except OSError:  # past the descriptor limit
+                return None
             extra.append(n)
-        path = f"/proc/self/fd/{n}"
-        _PROC_NAMES_USED.add(path)
-    return path
+        _PROC_NAMES_USED.add(n)
+    return f"/proc/self/fd/{n}"
 
 
 def load_open_file(modname: str, fd: int, shown: str):
     """Import the extension ``modname`` from the open file ``fd`` (no name is looked up again)."""
     copy, extra = None, []
-    proc = _unused_proc_path(fd, extra)
-    if proc is None:  # no /proc: load a private copy of the verified bytes
-        copy = tempfile.mkdtemp(prefix="symkin-load-")
-        proc = os.path.join(copy, modname + EXT_SUFFIX)
-        with open(proc, "xb") as fh:
-            fh.write(read_all(fd))
     try:
+        proc = _unused_proc_path(fd, extra)
+        if proc is None:  # no /proc, or no descriptor number left: a private copy of the verified bytes
+            try:
+                copy = tempfile.mkdtemp(prefix="symkin-load-")
+                proc = os.path.join(copy, modname + EXT_SUFFIX)
+                with open(proc, "xb") as fh:
+                    fh.write(read_all(fd))
+            except OSError as exc:
+                raise CompileError(f"cannot load the compiled module {shown!r}: no private copy could be written "
+                                   f"({exc.strerror or exc}); {NO_C}") from None
         loader = importlib.machinery.ExtensionFileLoader(modname, proc)
         spec = importlib.util.spec_from_file_location(modname, proc, loader=loader)
         module = importlib.util.module_from_spec(spec)

@@ -80,3 +80,11 @@ def test_urdf_rpy_in_degrees_is_refused():
                                              r"90 degrees is 1.5708"):
         from_urdf(URDF.format(rpy="90 0 0"))  # before: a rotation of 90 rad about x
     assert from_urdf(URDF.format(rpy="1.5708 0 -6.2")).dof == 1  # radians within 2*pi: fine
+
+
+def test_rounded_two_pi_is_radians_and_other_negative_roots_are_refused():
+    from symkin.io.urdf import from_urdf
+    assert from_urdf(URDF.format(rpy="0 0 6.2832")).dof == 1  # 2*pi as exporters round it
+    for eq in ("a*cos(theta) - sqrt(1 - pi)", "a*cos(theta) - sqrt(cos(3))", "a*cos(theta) - sqrt(1 - sqrt(3))"):
+        with pytest.raises(RobotFileError, match=r"is not real \(.* is negative\)"):
+            mechanism_from_toml(MECH.format(eq=eq), "m.toml")

@@ -164,7 +164,13 @@ def test_a_nul_first_byte_is_utf16_as_expat_reads_it():
                                          "<?xml version='1.0' encoding='windows-1252'?>\n",
                                          '<?xml version="1.0" encoding="UTF-16"?>\n'])
 def test_a_declared_encoding_other_than_utf8_is_refused(declaration, tmp_path):
-    msg = refused((declaration + ROBOT).encode(), "path", tmp_path)
+    if "UTF-16" not in declaration:  # ASCII text reads the same in an ASCII-compatible encoding it declares
+        assert from_urdf((declaration + ROBOT).encode()).kinds == ("R", "R")
+        text = (declaration + ROBOT).replace('name="r2"', 'name="r\u00e92"') if 'name="r2"' in ROBOT else \
+            (declaration + ROBOT).replace("</robot>", "<!-- \u00e9 --></robot>")
+        msg = refused(text.encode("latin-1"), "path", tmp_path)  # ... but not other bytes
+    else:
+        msg = refused((declaration + ROBOT).encode(), "path", tmp_path)
     declared = declaration.split("encoding=")[1][1:].split(declaration.split("encoding=")[1][0])[0]
     assert re.search(rf"URDF declares encoding '{declared}' in its XML declaration, not UTF-8", msg), msg
 

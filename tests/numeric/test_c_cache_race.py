@@ -240,3 +240,34 @@ def test_an_overlong_cache_path_builds_or_says_so(tmp_path, length):
     else:
         with pytest.raises(CompileError, match=r"cannot create the C cache directory '.{70,90}\.\.\..*too long"):
             _build(cache, 31)
+
+
+EXHAUST = textwrap.dedent("""
+    import array, os, resource, sys
+    import symkin.numeric.c_cache as cc
+    from symkin.numeric.c_build import load_extension
+    resource.setrlimit(resource.RLIMIT_NOFILE, (64, 64))
+    cc._PROC_NAMES_USED.update(range(3, 64))  # as after some thousand loads: no fresh descriptor number left
+    before = len(os.listdir("/proc/self/fd"))
+    m = load_extension(sys.argv[1], open(sys.argv[2]).read(), sys.argv[3])
+    out = array.array("d", [0.0])
+    m.eval(array.array("d", [1.5]), out)
+    print(out[0], len(os.listdir("/proc/self/fd")) - before)
+""")
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/fd"), reason="loading through /proc/self/fd is Linux's")
+def test_no_fresh_descriptor_number_loads_a_private_copy_and_leaks_nothing(tmp_path):
+    """Before: a loop of os.dup until a fresh number; past the descriptor limit an OSError, and every dup leaked."""
+    name, source = extension_source(1, 1, "    out[0] = 2*in[0] + 41;", BLOCK.replace("2*in[j]", "2*in[j] + 41"))
+    src = tmp_path / "source.c"
+    src.write_text(source)
+    cache = tmp_path / "cache"
+    built = subprocess.run([sys.executable, "-c", VICTIM, name, str(src), str(cache)], capture_output=True,
+                           text=True, timeout=300)
+    assert built.returncode == 0, built.stderr
+    p = subprocess.run([sys.executable, "-c", EXHAUST, name, str(src), str(cache)], capture_output=True, text=True,
+                       timeout=300)
+    assert p.returncode == 0, p.stderr[-2000:]
+    value, leaked = p.stdout.split()
+    assert float(value) == 3.0 + 41 and int(leaked) == 0
