@@ -352,15 +352,16 @@ def _simplify_scalar(expr, group):
 
 
 #: Largest expression, in operations (:func:`sympy.count_ops`), that :func:`simplify` takes on.
-#: Measured on one core: the largest Jacobian entry of the catalogue's arms has 170, and simplifies in
-#: 0.02 s; a general symbolic 6R's (every alpha, a, d a symbol) has 2,049 in its last frame (0.7 s), and
-#: 5,300-5,600 seen from frames 2-4 (0.5-14 s each, 36 of them). Past the bound the work would run for
-#: minutes: :class:`~symkin.SizeLimitError` instead, saying what to do.
-MAX_SIMPLIFY_OPS = 4_000
+#: Measured on one core: the catalogue's largest expressions (a 12-axis mobile arm's velocities in {0},
+#: the inward statics of a mimic chain) have 4,800-8,100 operations and simplify in 10-22 s; a general
+#: symbolic 6R's Jacobian in {0} has entries of 7,900 (minutes for all 36), seen from frame 2 of 5,600
+#: (11 s each). Operations are a proxy for the cost (which grows with the expanded terms and the
+#: coefficients' digits), so the bound sits above everything the catalogue derives; past it the work
+#: would run for minutes: :class:`~symkin.SizeLimitError` instead, saying what to do.
+MAX_SIMPLIFY_OPS = 12_000
 #: Largest matrix, in operations summed over its entries, that :func:`simplify` takes on. The catalogue's
-#: Jacobians have at most 1,200 in their own frames and 10,300 in {0} (a 7-axis arm: 1 s); a general
-#: symbolic 6R's has 8,900 in its last frame (about 5 s) and 28,000-37,000 in frames 2-4 (minutes).
-MAX_SIMPLIFY_TOTAL = 20_000
+#: Jacobians have at most 1,200 in their own frames and 44,000 in {0} (the 12-axis mobile arm: 12 s).
+MAX_SIMPLIFY_TOTAL = 60_000
 
 #: What to do when a closed form is too large, said by every stage that stops.
 SIZE_ADVICE = ("derive the program form instead (form='program'; symkin derive --form program), which "

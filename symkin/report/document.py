@@ -43,9 +43,9 @@ from ..errors import InputError, InputTypeError
 from ..lazy import public
 
 #: Largest right-hand side, in operations (summed over a matrix), that a document typesets: the
-#: catalogue's largest (a 7-axis arm's Jacobian in {0}) has about 10,000, the bounded stages before
-#: a document (:data:`symkin.core.simplification.MAX_SIMPLIFY_TOTAL`) give at most 20,000.
-MAX_DOCUMENT_OPS = 40_000
+#: catalogue's largest (the 12-axis mobile arm's Jacobian in {0}) has about 44,000, the bounded stages
+#: before a document (:data:`symkin.core.simplification.MAX_SIMPLIFY_TOTAL`) give at most 60,000.
+MAX_DOCUMENT_OPS = 120_000
 
 #: Between two rows of an ``align``: ``\relax`` ends the look-ahead of ``\\``
 #: for ``*`` or ``[<dimension>]``, so a row can begin with anything.

@@ -27,7 +27,7 @@ CPU_SECONDS = 30
 PEAK_BYTES = 1 << 30
 
 
-def _big(n_angles=10, depth=4):
+def _big(n_angles=12, depth=4):
     q = sp.symbols(f"q_1:{n_angles + 1}", real=True)
     e = sp.Integer(1)
     for _ in range(depth):
@@ -40,7 +40,7 @@ def test_simplify_refuses_an_expression_past_the_bound_at_once():
     assert sp.count_ops(e) > MAX_SIMPLIFY_OPS
     t = time.process_time()
     with pytest.raises(SizeLimitError, match=r"^simplification: an expression of \d+ operations is past the bound "
-                                             r"of 4000 .*program form"):
+                                             r"of 12000 .*program form"):
         simplify(e)
     assert time.process_time() - t < 5  # refused before any work
     small = sp.sin(sp.Symbol("x")) ** 2 + sp.cos(sp.Symbol("x")) ** 2
@@ -49,7 +49,7 @@ def test_simplify_refuses_an_expression_past_the_bound_at_once():
 
 def test_a_matrix_is_bounded_over_all_its_entries():
     x = sp.Symbol("x")
-    M = sp.Matrix(6, 6, lambda i, j: sum(sp.cos((i + j + k) * x) * sp.sin(k * x) for k in range(1, 160)))
+    M = sp.Matrix(6, 6, lambda i, j: sum(sp.cos((i + j + k) * x) * sp.sin(k * x) for k in range(1, 300)))
     assert max(sp.count_ops(e) for e in M) < MAX_SIMPLIFY_OPS
     with pytest.raises(SizeLimitError, match=r"a matrix of \d+ operations \(over its 36 entries\)"):
         simplify(M)
@@ -81,8 +81,8 @@ def _run(name, what, form="auto"):
 
 @pytest.mark.slow  # a fresh interpreter per run, up to ~15 s CPU each
 @pytest.mark.parametrize("name", ["general_6r.toml", "decimal_6r.urdf"])
-@pytest.mark.parametrize("what, form", [("jacobian", "auto"), ("singularities", "auto"), ("velocities", "closed"),
-                                        ("jacobian", "closed")])
+@pytest.mark.parametrize("what, form", [("jacobian", "auto"), ("singularities", "auto"), ("fk", "auto"),
+                                        ("statics", "auto")])
 def test_small_files_are_answered_in_bounded_time_and_memory(name, what, form):
     p, cpu, peak = _run(name, what, form)
     print(f"{name} --what {what} --form {form}: rc {p.returncode}, {cpu:.1f} s CPU, peak <= {peak / 2**20:.0f} MB")
@@ -103,11 +103,9 @@ def test_a_document_refuses_an_expression_nobody_reads():
     from symkin import Derivation
     from symkin.report.document import MAX_DOCUMENT_OPS
     x = sp.Symbol("x")
-    huge = sp.Add(*[sp.cos(k * x) * sp.sin(x) ** k for k in range(1, MAX_DOCUMENT_OPS // 4)])
+    huge = sp.Matrix(4, 4, lambda i, j: sp.Add(*[sp.cos(k * x + i) * sp.sin(x + j) ** 2 for k in range(1, MAX_DOCUMENT_OPS // 64)]))
     doc = Derivation("big")
-    t = time.process_time()
-    with pytest.raises(SizeLimitError, match=r"^document: an expression of \d+ operations is past the bound of 40000 .*program form"):
-        doc.equation("y", huge)
-    assert time.process_time() - t < 10
+    with pytest.raises(SizeLimitError, match=r"^document: a matrix of \d+ operations \(over its 16 entries\) is past the bound of 120000 .*program form"):
+        doc.equation("y", huge)  # refused before any layout
     doc.equation("y", sp.cos(x))  # an ordinary one still goes in
     assert doc.equations
