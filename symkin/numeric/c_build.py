@@ -20,6 +20,7 @@ Examples
 from __future__ import annotations
 
 import hashlib
+import logging
 import os
 import shutil
 import subprocess
@@ -27,6 +28,7 @@ import sys
 import sysconfig
 import tempfile
 import threading
+import time
 
 from ..errors import CompileError
 from .c_cache import (EXT_SUFFIX, NO_C, cache_dir, claim_temporary, load_open_file, open_cache, open_in, place,
@@ -76,6 +78,77 @@ static void run(const double *x, double *y, Py_ssize_t n) {{
     for (Py_ssize_t b = 0; b < nb; b++) kernel_block(x + b * BLOCK * N_IN, y + b * BLOCK * N_OUT);
     for (Py_ssize_t i = nb * BLOCK; i < n; i++) kernel(x + i * N_IN, y + i * N_OUT);
 }}
+
+#if N_IN > 0
+/* The same loop over N_IN strided columns (a pointer and a step in doubles each; a step of 0 broadcasts
+   a scalar, a negative one reads backwards): each block's inputs are gathered into a small buffer in
+   cache and evaluated as above, so f(*Q.T) of a (N, N_IN) batch reads Q once, in place. */
+static inline void gather(const double *const *col, const Py_ssize_t *step, Py_ssize_t i0, int count,
+                          double *restrict in) {{
+    for (int a = 0; a < N_IN; a++) {{
+        const double *c = col[a] + i0 * step[a];
+        const Py_ssize_t s = step[a];
+        for (int j = 0; j < count; j++) in[j * N_IN + a] = c[j * s];
+    }}
+}}
+
+static void run_cols(const double *const *col, const Py_ssize_t *step, double *y, Py_ssize_t n) {{
+    Py_ssize_t nb = n / BLOCK;
+    #pragma omp parallel for schedule(static) if (n > 8192)
+    for (Py_ssize_t b = 0; b < nb; b++) {{
+        double in[BLOCK * N_IN];
+        gather(col, step, b * BLOCK, BLOCK, in);
+        kernel_block(in, y + b * BLOCK * N_OUT);
+    }}
+    for (Py_ssize_t i = nb * BLOCK; i < n; i++) {{
+        double in[N_IN];
+        gather(col, step, i, 1, in);
+        kernel(in, y + i * N_OUT);
+    }}
+}}
+
+static PyObject *eval_cols(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {{
+    if (nargs != N_IN + 2) {{ PyErr_SetString(PyExc_TypeError, "eval_cols(out, n, *columns)"); return NULL; }}
+    Py_ssize_t n = PyLong_AsSsize_t(args[1]);
+    if (n < 0) {{ if (!PyErr_Occurred()) PyErr_SetString(PyExc_ValueError, "n must be >= 0"); return NULL; }}
+    Py_buffer by, bc[N_IN];
+    const double *col[N_IN];
+    Py_ssize_t step[N_IN];
+    if (PyObject_GetBuffer(args[0], &by, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE | PyBUF_FORMAT) < 0) return NULL;
+    int got = 0;
+    const char *bad = NULL;
+    if (!by.format || strcmp(by.format, "d") != 0 || by.len != n * (Py_ssize_t)(sizeof(double) * N_OUT))
+        bad = "out must be a float64 array of n results";
+    for (; !bad && got < N_IN; got++) {{
+        if (PyObject_GetBuffer(args[2 + got], &bc[got], PyBUF_STRIDES | PyBUF_FORMAT) < 0) break;
+        Py_buffer *b = &bc[got];
+        if (!b->format || strcmp(b->format, "d") != 0 || b->ndim != 1) bad = "columns must be 1-D float64 arrays";
+        else if (b->shape[0] != n && !(b->shape[0] == 1 && n >= 1)) bad = "each column needs n values";
+        else if (((size_t)b->buf % sizeof(double)) != 0 || b->strides[0] % (Py_ssize_t)sizeof(double) != 0)
+            bad = "columns must be aligned";
+        col[got] = (const double *)b->buf;
+        step[got] = b->shape[0] == 1 ? 0 : b->strides[0] / (Py_ssize_t)sizeof(double);
+    }}
+    if (!bad && got == N_IN) {{
+        double *y = (double *)by.buf;
+        if (n < BLOCK) {{
+            run_cols(col, step, y, n);
+        }} else {{
+            Py_BEGIN_ALLOW_THREADS
+            run_cols(col, step, y, n);
+            Py_END_ALLOW_THREADS
+        }}
+    }}
+    int failed = bad != NULL || got < N_IN;
+    for (int a = 0; a < got; a++) PyBuffer_Release(&bc[a]);  /* a refused column was acquired and counted */
+    PyBuffer_Release(&by);
+    if (failed) {{
+        if (bad) PyErr_SetString(PyExc_TypeError, bad);
+        return NULL;
+    }}
+    Py_RETURN_NONE;
+}}
+#endif
 
 static PyObject *eval(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {{
     if (nargs != 2) {{ PyErr_SetString(PyExc_TypeError, "eval(x, out)"); return NULL; }}
@@ -168,6 +241,10 @@ static PyObject *xla_capsule(PyObject *self, PyObject *unused) {{
 
 static PyMethodDef methods[] = {{
     {{"eval", (PyCFunction)(void (*)(void))eval, METH_FASTCALL, "eval(x, out): evaluate a batch"}},
+#if N_IN > 0
+    {{"eval_cols", (PyCFunction)(void (*)(void))eval_cols, METH_FASTCALL,
+      "eval_cols(out, n, *columns): evaluate a batch of n read from N_IN strided 1-D columns"}},
+#endif
 #ifdef SYMKIN_XLA_FFI
     {{"xla_handler", xla_capsule, METH_NOARGS, "the kernel as an XLA FFI handler (a PyCapsule)"}},
 #endif
@@ -326,6 +403,10 @@ def _compile(d: str, dfd: int, modname: str, source: str, include_dirs=()) -> tu
             shutil.rmtree(build, ignore_errors=True)
 
 
+#: Compiles are logged here at INFO (the module, its size, the seconds taken): a first use on a machine can take
+#: seconds to tens of seconds for a long closed form, every later one loads from the cache.
+log = logging.getLogger(__name__)
+
 _LOADED: dict = {}
 _LOCKS: dict = {}
 _LOCKS_GUARD = threading.Lock()
@@ -337,7 +418,10 @@ def load_extension(modname: str, source: str, directory=None, include_dirs=()):
 
     A cached file is imported only if its SHA-256 matches its record;
     anything else (no record, a truncated, empty or foreign file) is rebuilt
-    under a new name. Safe from several threads and processes at once.
+    under a new name. Safe from several threads and processes at once. A
+    compile is logged at INFO on :data:`log` before it starts and when it
+    ends (with the seconds taken): a first use on a machine can take tens
+    of seconds for a long closed form, a load from the cache milliseconds.
 
     Parameters
     ----------
@@ -381,7 +465,14 @@ def load_extension(modname: str, source: str, directory=None, include_dirs=()):
         with lock:
             if key in _LOADED:
                 return _LOADED[key]
-            name, fd = verified(dfd, modname) or _compile(d, dfd, modname, source, include_dirs)
+            found = verified(dfd, modname)
+            if found is None:
+                log.info("compiling C module %s (%d lines of C; once per machine, cached afterwards) ...",
+                         modname, source.count("\n"))
+                start = time.perf_counter()
+                found = _compile(d, dfd, modname, source, include_dirs)
+                log.info("compiled %s in %.1f s", modname, time.perf_counter() - start)
+            name, fd = found
             try:
                 # libgomp reads its settings when it is first loaded (with the first
                 # compiled module). Its default busy-wait after a parallel loop steals a

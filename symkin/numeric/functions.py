@@ -30,7 +30,12 @@ shape. Backends:
     cached by content hash in an owner-only directory and imported only
     after their SHA-256 is checked (see :mod:`symkin.numeric.c_build`).
     :func:`c_available` says whether it works here; without a compiler, or
-    with an unusable cache, it raises one :class:`CompileError`.
+    with an unusable cache, it raises one :class:`CompileError`. Inputs
+    are read where they lie: one packed C-order ``(..., n)`` array
+    directly, anything else (six columns of a batch, ``f(*Q.T)``; reversed
+    or sliced rows; Fortran order; scalars broadcast against arrays) as
+    one pointer and stride per scalar input, gathered block by block
+    inside the kernel, with no packed copy of the batch.
 ``"c-or-numpy"``
     ``"c"`` where it works, else ``"numpy"``: the function's ``backend``
     says which one it got and ``fallback_reason`` why it fell back.
@@ -234,7 +239,8 @@ class NumericFunction:
             raise InputError(f"unknown backend {backend!r}; expected 'numpy', 'c' or 'c-or-numpy'")
 
     # -- argument handling ---------------------------------------------------
-    def _pack(self, values):
+    def _pieces(self, values):
+        """The arguments as float64 arrays with a last axis of inputs, and their broadcast batch shape."""
         if len(values) != len(self.spec):
             names = ", ".join(n for n, _ in self.spec)
             raise InputTypeError(f"expected {len(self.spec)} argument(s) ({names}), got {len(values)}")
@@ -243,9 +249,7 @@ class NumericFunction:
             if x.shape[-1:] != (self.spec[0][1],):
                 raise ShapeError(
                     f"argument {self.spec[0][0]!r} needs a last axis of length {self.spec[0][1]}, got shape {x.shape}")
-            return x
-        if not self.spec:  # a function of no arguments: one configuration of nothing
-            return np.empty((0,), _F64)
+            return [x], x.shape[:-1]
         pieces = []
         for (name, k), v in zip(self.spec, values):
             a = as_real_array(v, name)
@@ -259,7 +263,53 @@ class NumericFunction:
         except ValueError:
             shapes = ", ".join(f"{n}: {p.shape[:-1]}" for (n, _), p in zip(self.spec, pieces))
             raise ShapeError(f"argument shapes do not broadcast ({shapes})") from None
+        return pieces, S
+
+    def _pack(self, values):
+        if not self.spec:  # a function of no arguments: one configuration of nothing
+            if values:
+                self._pieces(values)  # raises: too many arguments
+            return np.empty((0,), _F64)
+        pieces, S = self._pieces(values)
+        if len(pieces) == 1 and pieces[0].shape[:-1] == S:
+            return pieces[0]
         return np.concatenate([np.broadcast_to(p, S + p.shape[-1:]) for p in pieces], axis=-1)
+
+    def _strided(self, values, out):
+        """The C backend on a batch as it lies in memory: one strided 1-D column per scalar input, no packing copy.
+
+        Columns of a C- or Fortran-order array, a reversed or sliced one, or
+        a scalar broadcast against arrays (a step of 0) are read in place by
+        the kernel (``eval_cols``); only a column that cannot be seen as one
+        strided axis (a broadcast over several non-mergeable axes) or is
+        misaligned is copied, that column alone.
+        """
+        pieces, S = self._pieces(values)
+        if out is not None:
+            want = S + self.shape
+            if isinstance(out, np.ndarray) and out.dtype == np.float64 and out.shape == want:
+                for p in pieces:
+                    self._check_out(out, S, p)
+            else:
+                self._check_out(out, S, pieces[0])  # raises
+        else:
+            out = np.empty(S + self.shape)
+        n = out.size // self.n_outputs
+        if n == 0:
+            return out
+        cols = []
+        for p in pieces:
+            for j in range(p.shape[-1]):
+                c = p[..., j]
+                if c.shape != S:
+                    c = np.broadcast_to(c, S)
+                if c.ndim != 1:
+                    c = _one_axis(c, n)
+                if not c.flags.aligned:
+                    c = np.require(c, _F64, "A")
+                cols.append(c)
+        self._module.eval_cols(out, n, *cols)
+        return out
 
     def _check_out(self, out, S, x):
         want = S + self.shape
@@ -293,7 +343,8 @@ class NumericFunction:
     def __call__(self, *values, out=None):
         x = values[0] if len(values) == 1 else None
         one = self._one_seq
-        if x is None and self._vec_lengths is not None and len(values) == len(self._vec_lengths):
+        if (x is None and self._vec_lengths is not None and len(values) == len(self._vec_lengths)
+                and (self.backend != "c" or getattr(values[0], "ndim", 0) == 1)):
             # several vector arguments (q, q_dot) as float64 arrays of one batch shape: one concatenation
             for v, k in zip(values, self._vec_lengths):
                 if not (v.__class__ is np.ndarray and v.dtype is _F64 and v.shape[-1:] == (k,)
@@ -318,6 +369,9 @@ class NumericFunction:
         if (x.__class__ is np.ndarray and x.dtype == np.float64 and one
                 and x.shape[-1:] == self._last and x.flags.c_contiguous):
             S = x.shape[:-1]  # fast path: one float64 array, already packed
+        elif self.backend == "c" and self.n_inputs and self.n_outputs and not (
+                one and np.ndim(values[0]) <= 1):  # a batch (or a mix) as it lies: strided columns
+            return self._strided(values, out)
         else:
             x = self._pack(values)
             S = x.shape[:-1]
@@ -345,6 +399,21 @@ class NumericFunction:
     def __repr__(self):
         ins = ", ".join(n for n, _ in self.spec)
         return f"<NumericFunction ({ins}) -> {self.shape}, backend={self.backend}, {self.ops} ops>"
+
+
+def _one_axis(c, n):
+    """``c`` (``n`` values over several axes) as a 1-D view with one stride where its axes merge, else a 1-D copy."""
+    try:
+        return np.reshape(c, (n,), copy=False)
+    except ValueError:
+        return np.ascontiguousarray(c).reshape(n)
+    except TypeError:  # numpy < 2.1 has no copy=: setting the shape of a view never copies
+        v = c.view()
+        try:
+            v.shape = (n,)
+        except AttributeError:
+            return np.ascontiguousarray(c).reshape(n)
+        return v
 
 
 #: The layout of :attr:`NumericFunction.recipe` (what a pickle holds); a pickle of another layout is refused.

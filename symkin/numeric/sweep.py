@@ -117,7 +117,7 @@ def _configurations(index, axes, shape, fixed):
 def _block(index, f, measure, axes, shape, fixed, below, edges):
     """One chunk: evaluate, measure, reduce to a small record array (the only thing kept)."""
     q = _configurations(index, axes, shape, fixed)
-    m = np.asarray(measure(f(q), q), dtype=float).reshape(len(index))
+    m = _one_number_each(measure(f(q), q), measure, len(index))
     ok = np.isfinite(m)
     lo = int(np.argmin(np.where(ok, m, np.inf))) if ok.any() else 0
     hi = int(np.argmax(np.where(ok, m, -np.inf))) if ok.any() else 0
@@ -129,6 +129,25 @@ def _block(index, f, measure, axes, shape, fixed, below, edges):
     if len(edges) > 1:
         rec["hist"][0] = np.histogram(m[ok], bins=edges)[0]
     return rec
+
+
+def _one_number_each(values, measure, k: int) -> np.ndarray:
+    """The measured values of a chunk of ``k`` configurations as shape ``(k,)``, or an error saying what ``measure=`` must be."""
+    try:
+        m = np.asarray(values, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"the measure returned something that is not numbers ({exc}); measure(values, Q) must "
+                         f"return one number per configuration") from None
+    if m.shape in ((k,), (k, 1)) or (k == 1 and m.size == 1):
+        return m.reshape(k)
+    each = m.shape[1:] if m.shape[:1] == (k,) else m.shape
+    if measure is _identity:
+        raise InputError(f"f gives a value of shape {each} per configuration, and a sweep keeps one number per "
+                         f"configuration: pass measure=, a function measure(values, Q) -> shape (k,) for values of "
+                         f"shape (k,) + {each} and Q of shape (k, n), e.g. measure=lambda J, q: "
+                         f"np.abs(np.linalg.det(J)) for a square Jacobian")
+    raise InputError(f"measure returned shape {m.shape} for a chunk of {k} configurations; it must return one "
+                     f"number per configuration, shape ({k},)")
 
 
 def _record(bins: int) -> np.dtype:
@@ -290,7 +309,13 @@ def sweep(f: Callable, grid: Sequence, *, measure: Callable | None = None, fixed
         ``Π len(axis)`` points, which need not fit in memory.
     measure : callable, optional
         ``measure(values, Q)`` → one number per configuration (shape
-        ``(k,)``); default ``values`` themselves (for a scalar ``f``).
+        ``(k,)``) from ``f``'s values (shape ``(k,) + f.shape``) and the
+        configurations ``Q`` (shape ``(k, n)``). Default: ``values``
+        themselves, for a scalar ``f``; a vector or matrix ``f`` (a
+        Jacobian) needs one (``lambda J, Q: np.abs(np.linalg.det(J))``),
+        and without it the sweep stops at the first chunk with an
+        :class:`symkin.InputError` saying so (a sweep keeps reductions of
+        one number per configuration, never the values themselves).
     fixed : sequence, optional
         The full configuration with ``None`` where a grid axis goes and a
         number where a coordinate is held (default: every coordinate on the grid).
@@ -323,8 +348,10 @@ def sweep(f: Callable, grid: Sequence, *, measure: Callable | None = None, fixed
     ------
     ValueError
         For an empty grid, a grid of more than :data:`MAX_POINTS` points, a
-        non-positive chunk or ``max_chunks``, or ``fixed`` whose ``None``
-        count differs from the number of grid axes (all :class:`symkin.InputError`).
+        non-positive chunk or ``max_chunks``, ``fixed`` whose ``None``
+        count differs from the number of grid axes, or a measure (or a
+        vector ``f`` without one) that does not give one number per
+        configuration (all :class:`symkin.InputError`).
     ImportError
         Without Dask, naming the extra.
 
@@ -342,6 +369,10 @@ def sweep(f: Callable, grid: Sequence, *, measure: Callable | None = None, fixed
     (3000, 3, False, (3, 3))
     >>> float(r.min), r.argmin.tolist()
     (0.0, [0.0, 0.0])
+    >>> sweep(lambda q: q[:, :, None] * q[:, None, :], [axis, axis], max_chunks=1)   # a matrix f needs measure=
+    Traceback (most recent call last):
+    ...
+    symkin.InputError: f gives a value of shape (2, 2) per configuration, and a sweep keeps one number per configuration: pass measure=, ...
     >>> sweep(lambda q: q.sum(axis=1), [axis] * 4)
     Traceback (most recent call last):
     ...
