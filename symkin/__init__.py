@@ -51,7 +51,8 @@ _NAMES = {
     # kinematics
     **dict.fromkeys(["FrameVelocity", "LinkVelocities", "link_velocities"], ".kinematics.velocities"),
     **dict.fromkeys(["FrameAcceleration", "LinkAccelerations", "link_accelerations"], ".kinematics.accelerations"),
-    **dict.fromkeys(["Jacobian", "jacobian", "singularities"], ".kinematics.jacobian"),
+    **dict.fromkeys(["Jacobian", "jacobian"], ".kinematics.jacobian"),
+    "singularities": ".kinematics.singular_chain",
     "TASKS": ".kinematics.tasks",
     **dict.fromkeys(["AnalyticalJacobian", "analytical_jacobian"], ".kinematics.analytical"),
     **dict.fromkeys(["JacobianDot", "JacobianDotRates", "Hessian", "jacobian_dot", "jacobian_dot_rates", "hessian"],
@@ -65,7 +66,7 @@ _NAMES = {
     "lambdify": ".numeric.dispatch",
     # parallel, io, report
     "ClosedLoop": ".parallel.mechanism",
-    **dict.fromkeys(["URDFChain", "from_urdf"], ".io.urdf"),
+    **dict.fromkeys(["URDFChain", "URDFJoint", "from_urdf"], ".io.urdf"),
     "Derivation": ".report.document",
     "init_printing": ".report.jupyter",
 }

@@ -333,8 +333,8 @@ class FrameVector(MatrixResult):
 
         if self.chain is None:
             return quantity(self.quantity, self.frame, self.described_in or 0)
-        label = self.chain.frame_label(self.frame)
-        ref = self.chain.frame_label(self.described_in) if self.described_in else 0
+        label = self.chain.frame_tex_label(self.frame)
+        ref = self.chain.frame_tex_label(self.described_in) if self.described_in else 0
         return quantity(self.quantity, label, ref)
 
 

@@ -13,7 +13,7 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "MAX_NUMBER_DIGITS": ".grammar", "MAX_CONSTANT_DIGITS": ".grammar", "read_text": ".safe_text",
     "load_toml": ".safe_text", "name_list": ".safe_text", "toml_string": ".safe_text",
     "from_toml": ".robot_file", "to_toml": ".robot_file", "load": ".robot_file", "from_urdf": ".robot_file",
-    "MAX_ANGLE": ".robot_file", "URDFChain": ".urdf", "Snap": ".urdf", "SNAP_TOL": ".urdf",
+    "MAX_ANGLE": ".robot_file", "URDFChain": ".urdf", "URDFJoint": ".urdf", "Snap": ".urdf", "SNAP_TOL": ".urdf",
     "SNAP_STEP": ".urdf", "TINY": ".urdf", "MAX_JOINTS": ".urdf", "MAX_LINKS": ".urdf",
     "MAX_XML_DEPTH": ".urdf", "MAX_ABS_NUMBER": ".urdf", "MAX_NUMBER_CHARS": ".urdf", "MAX_EXPONENT": ".urdf",
 })

@@ -21,6 +21,23 @@ with ``<mimic joint="j" multiplier="m" offset="o"/>`` moves by
 and ``q_j``'s column includes its motion. Every refusal is a one-line
 :class:`~symkin.io.grammar.RobotFileError` naming the joint or link.
 
+Names and numbering
+-------------------
+The joint variables are ``theta_1 … theta_n`` (revolute, continuous) and
+``d_k`` (prismatic), numbered over the coordinates only, in chain order: a
+fixed joint (a ROS ``world_joint``, a flange) or a ``<mimic>`` joint takes no
+number, so a UR5 behind a ``world_joint`` has ``theta_1 … theta_6``.
+``naming="joints"`` names each coordinate after its joint instead
+(``q_shoulder_pan_joint``; the mapping of other characters and what is
+refused: :mod:`symkin.io.urdf_names`). Nothing is renamed otherwise: frame
+{i} is the child link of the chain's i-th joint, ``steps[i-1].name`` that
+link's name, ``steps[i-1].joint_name`` the joint's, the chain's
+``base_name`` the root link's (frame {0}); any of those link names selects
+the frame wherever an index is taken (``frame="tool0"``, ``link=``,
+``transform("tool0", "base_link")``, ``symkin derive --frame tool0``), and a
+joint's name there is refused with its child link named. ``urdf_joints``
+keeps each joint's strings as the file writes them (:class:`URDFJoint`).
+
 Decimal angles and offsets
 --------------------------
 Exported URDFs write π/2 as ``1.5708``, ``1.570796``, ``1.57079632679``
@@ -99,22 +116,18 @@ import sympy as sp
 
 from ..chain import SerialChain
 from ..model.joints import Fixed, Prismatic, Revolute, Step, transform
-from ..core.coordinates import Coordinate
 from ..errors import DHError
 from .grammar import MAX_FILE_BYTES, RobotFileError, check_label
 from .xml_text import parse_xml, read_xml
 from ..model.joints import Mimic
 from ..spatial.rotations import rot_x, rot_y, rot_z
 from ..lazy import public
+from .urdf_names import Numbering
+from .urdf_tree import MAX_JOINTS, MAX_LINKS, chain_joints, read_tree, show_name as _show
 
-__all__ = ["from_urdf", "URDFChain", "Snap", "SNAP_TOL", "SNAP_STEP", "TINY", "MAX_JOINTS", "MAX_LINKS",
+__all__ = ["from_urdf", "URDFChain", "URDFJoint", "Snap", "SNAP_TOL", "SNAP_STEP", "TINY", "MAX_JOINTS", "MAX_LINKS",
            "MAX_XML_DEPTH", "MAX_ABS_NUMBER", "MAX_NUMBER_CHARS", "MAX_EXPONENT", "MAX_FILE_BYTES"]
 
-#: Most ``<joint>`` elements a URDF may hold (a chain of 200 joints already
-#: takes minutes of symbolic work; real arms and hands have a few dozen).
-MAX_JOINTS = 200
-#: Most ``<link>`` elements a URDF may hold.
-MAX_LINKS = MAX_JOINTS + 1
 #: Deepest element nesting (a URDF needs about 6: robot/link/visual/geometry/mesh).
 MAX_XML_DEPTH = 64
 #: Largest magnitude of a number in ``xyz``, ``rpy``, ``axis`` or ``<mimic>`` (metres, radians).
@@ -166,12 +179,43 @@ class Snap(NamedTuple):
         return f"joint {_show(self.joint)} {self.field}: {self.given} -> {self.exact}"
 
 
+class URDFJoint(NamedTuple):
+    """One ``<joint>`` of a URDF chain, its strings exactly as the file writes them.
+
+    Attributes
+    ----------
+    name, type, parent, child : str
+        The joint's name and type (``"revolute"``, ``"continuous"``,
+        ``"prismatic"``, ``"fixed"``), its parent and child links.
+    xyz, rpy : str
+        ``<origin xyz=... rpy=...>`` as written, or the URDF default
+        ``"0 0 0"`` where absent.
+    axis : str or None
+        ``<axis xyz=...>`` as written, or the URDF default ``"1 0 0"``
+        where absent; ``None`` for a fixed joint.
+    """
+
+    name: str
+    type: str
+    parent: str
+    child: str
+    xyz: str
+    rpy: str
+    axis: str | None
+
+
 @dataclass(frozen=True, eq=False, repr=False)   # SerialChain's own repr
 class URDFChain(SerialChain):
     """The :class:`~symkin.chain.SerialChain` read from a URDF, with the numbers snapped on the way.
 
+    Each step's ``name`` is its child link's name and its ``joint_name``
+    the URDF joint's; the chain's ``base_name`` is the root link's, so every
+    frame can be selected by its link's name (``chain.jacobian(frame="tool0")``).
+
     Attributes
     ----------
+    urdf_joints : tuple of URDFJoint
+        The chain's joints as the file writes them, one per step, in chain order.
     snapped : tuple of Snap
         Every number read as an exact value other than its decimal, joint by
         joint along the chain, each joint's ``xyz``, ``rpy``, ``axis`` and
@@ -180,18 +224,12 @@ class URDFChain(SerialChain):
     """
 
     snapped: tuple = ()
+    urdf_joints: tuple = ()
     derived_class = SerialChain   # with_simplify / subs give plain chains (the snaps are this file's)
 
 _MOVING = {"revolute": "R", "continuous": "R", "prismatic": "P"}
 _TYPES = ("revolute", "continuous", "prismatic", "fixed")
 _NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d+))?")
-_XACRO = "{http://www.ros.org/wiki/xacro}"
-
-
-def _show(name) -> str:
-    """``repr`` of a name from the file, cut short (messages stay one line)."""
-    r = repr(name)
-    return r if len(r) <= 60 else r[:57] + "...'"
 
 
 # ---------------------------------------------------------------------------
@@ -282,110 +320,6 @@ def _trig_constant(e):
 
 
 # ---------------------------------------------------------------------------
-# The tree of links and joints
-# ---------------------------------------------------------------------------
-
-def _names(elems, what):
-    out = {}
-    for i, e in enumerate(elems, start=1):
-        name = e.get("name")
-        if name is None or not name.strip():
-            raise RobotFileError(f"<{what}> number {i} has no name")
-        check_label(name, f"the name of <{what}> number {i}")
-        if name in out:
-            raise RobotFileError(f"two <{what}> elements are named {_show(name)}")
-        out[name] = e
-    return out
-
-
-def _end(j, jn, which, links):
-    found = j.findall(which)
-    if len(found) != 1:
-        raise RobotFileError(f"joint {_show(jn)} needs exactly one <{which} link=...>, has {len(found)}")
-    name = found[0].get("link")
-    if name is None or not name.strip():
-        raise RobotFileError(f"joint {_show(jn)}: <{which}> has no link name")
-    if name not in links:
-        raise RobotFileError(f"joint {_show(jn)} refers to link {_show(name)}, which is not defined")
-    return name
-
-
-def _tree(root):
-    """``(links, joints, child_of, children, root_link)`` of a checked tree."""
-    xacro = next((e for e in root.iter() if str(e.tag).startswith(_XACRO) or str(e.tag).startswith("xacro:")), None)
-    if xacro is not None:
-        raise RobotFileError(f"URDF holds the xacro element <{str(xacro.tag).replace(_XACRO, 'xacro:')}>: "
-                             "expand the file with xacro first")
-    link_elems, joint_elems = root.findall("link"), root.findall("joint")
-    if len(joint_elems) > MAX_JOINTS:
-        raise RobotFileError(f"URDF has {len(joint_elems)} joints; at most {MAX_JOINTS} are read")
-    if len(link_elems) > MAX_LINKS:
-        raise RobotFileError(f"URDF has {len(link_elems)} links; at most {MAX_LINKS} are read")
-    if not link_elems:
-        raise RobotFileError(f"URDF robot {_show(root.get('name', ''))} has no links: an empty <robot> "
-                             "(a xacro file expanded without its macros or arguments?)")
-    links, joints = _names(link_elems, "link"), _names(joint_elems, "joint")
-    child_of, children = {}, {}
-    for jn, j in joints.items():
-        pl, cl = _end(j, jn, "parent", links), _end(j, jn, "child", links)
-        if pl == cl:
-            raise RobotFileError(f"joint {_show(jn)} joins link {_show(pl)} to itself")
-        if cl in child_of:
-            raise RobotFileError(f"link {_show(cl)} is the child of two joints ({_show(child_of[cl])}, {_show(jn)}): "
-                                 "a closed loop is not a serial chain")
-        child_of[cl] = jn
-        children.setdefault(pl, []).append(jn)
-    roots = [name for name in links if name not in child_of]
-    if not roots:
-        raise RobotFileError(f"URDF has no root link: every link is a child (the joints form a loop, "
-                             f"e.g. joint {_show(next(iter(joints)))})")
-    if len(roots) > 1:
-        shown = ", ".join(_show(r) for r in roots[:4]) + (", ..." if len(roots) > 4 else "")
-        raise RobotFileError(f"URDF has {len(roots)} root links ({shown}): a chain needs one; "
-                             "attach the others with joints or remove them")
-    reached, stack = {roots[0]}, [roots[0]]
-    while stack:
-        for jn in children.get(stack.pop(), ()):
-            c = joints[jn].find("child").get("link")
-            reached.add(c)
-            stack.append(c)
-    lost = next((name for name in links if name not in reached), None)
-    if lost is not None:
-        raise RobotFileError(f"link {_show(lost)} (joint {_show(child_of[lost])}) is not connected to the root "
-                             f"link {_show(roots[0])}: its joints form a loop")
-    return links, joints, child_of, children, roots[0]
-
-
-def _path(joints, child_of, children, root_link, links, tip):
-    """The joints from the root to ``tip`` (or to the only leaf), in order."""
-    child = {jn: j.find("child").get("link") for jn, j in joints.items()}
-    if tip is not None:
-        if not isinstance(tip, str):
-            raise RobotFileError(f"tip must be a link name, not {type(tip).__name__}")
-        if tip not in links:
-            shown = ", ".join(_show(x) for x in list(links)[:8]) + (", ..." if len(links) > 8 else "")
-            raise RobotFileError(f"tip {_show(tip)} is not a link of this URDF (links: {shown})")
-        if tip == root_link:
-            raise RobotFileError(f"tip {_show(tip)} is the root link: the chain would have no joints")
-        order, link = [], tip
-        while link != root_link:
-            order.append(child_of[link])
-            link = joints[child_of[link]].find("parent").get("link")
-        return order[::-1]
-    order, link = [], root_link
-    while children.get(link):
-        kids = children[link]
-        if len(kids) > 1:
-            leaves = [name for name in links if name not in children]
-            shown = ", ".join(_show(x) for x in leaves[:6]) + (", ..." if len(leaves) > 6 else "")
-            raise RobotFileError(f"link {_show(link)} has {len(kids)} child joints; pass tip= to choose a branch "
-                                 f"(the leaf links are {shown})")
-        order.append(kids[0])
-        link = child[kids[0]]
-    return order
-
-
-# ---------------------------------------------------------------------------
 # Steps of the chain
 # ---------------------------------------------------------------------------
 
@@ -444,17 +378,27 @@ def _placement(j, jn, snapper):
     return transform(R.applyfunc(_trig_constant), xyz)
 
 
-def _coordinate(kind, idx):
-    return Coordinate(f"{'theta' if kind == 'R' else 'd'}_{idx}")
+def _urdf_joint(j, jn, kind) -> URDFJoint:
+    o, a = j.find("origin"), j.find("axis")
+    xyz, rpy = ("0 0 0", "0 0 0") if o is None else (o.get("xyz", "0 0 0"), o.get("rpy", "0 0 0"))
+    axis = None if kind == "fixed" else "1 0 0" if a is None else a.get("xyz")
+    return URDFJoint(jn, kind, j.find("parent").get("link"), j.find("child").get("link"), xyz, rpy, axis)
 
 
-def _steps(order, joints, snapper):
+def _steps(order, joints, snapper, naming):
     kinds = {jn: _kind(joints[jn], jn) for jn in order}
     mimics = {jn: _mimic(joints[jn], jn, joints, snapper) for jn in order}
-    coords = {jn: _coordinate(_MOVING[kinds[jn]], idx) for idx, jn in enumerate(order, start=1)
-              if kinds[jn] in _MOVING and mimics[jn] is None}
+    numbering = Numbering(naming)
+    coords, carrier = {}, {}
+    for jn in order:   # numbered over the coordinates only: fixed and mimic joints are not counted
+        if kinds[jn] in _MOVING and mimics[jn] is None:
+            coords[jn] = numbering.coordinate(_MOVING[kinds[jn]], jn)
+        elif mimics[jn] is not None and mimics[jn][0] not in order and mimics[jn][0] not in carrier:
+            src = mimics[jn][0]   # the mimicked joint is off this branch: the first step mimicking it carries it
+            carrier[src] = jn
+            coords[src] = numbering.coordinate(_MOVING[_kind(joints[src], src)], src)
     steps = []
-    for idx, jn in enumerate(order, start=1):
+    for jn in order:
         j = joints[jn]
         pre = _placement(j, jn, snapper)
         a = j.find("axis")
@@ -468,19 +412,15 @@ def _steps(order, joints, snapper):
                 joint = (Revolute if kind == "R" else Prismatic)(coords[jn], axis)
             else:
                 src, mult, off = mimics[jn]
-                own = src not in coords
-                if own:   # the mimicked joint is off this branch: this step carries its coordinate
-                    coords[src] = _coordinate(_MOVING[_kind(joints[src], src)], idx)
                 driven = (Revolute if kind == "R" else Prismatic)(mult * coords[src] + off, axis)
-                joint = driven if own else Mimic(driven)
+                joint = driven if carrier.get(src) == jn else Mimic(driven)
         except DHError as exc:
             raise RobotFileError(f"joint {_show(jn)}: {exc}") from None
-        name = j.find("child").get("link")
-        steps.append(Step(joint, pre, sp.ImmutableMatrix.eye(4), name if name.isalnum() else None))
+        steps.append(Step(joint, pre, sp.ImmutableMatrix.eye(4), j.find("child").get("link"), None, jn))
     return steps
 
 
-def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None = None,
+def from_urdf(source, snap=True, tip: str | None = None, *, naming: str = "numbered", snap_pi: bool | None = None,
               tol: float | None = None) -> URDFChain:
     """Read a serial chain from URDF (text, bytes or a path).
 
@@ -495,8 +435,19 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
     default an angle within :data:`SNAP_TOL` of a multiple of π/4 is that
     multiple (``1.5708`` → π/2) and an offset below :data:`TINY` is 0 (see
     *Decimal angles and offsets* in the module docstring); the result's
-    ``snapped`` lists each such value. Joint variables are ``theta_i`` (R)
-    and ``d_i`` (P), numbered along the chain.
+    ``snapped`` lists each such value.
+
+    Joint variables are ``theta_i`` (R) and ``d_i`` (P), ``i = 1 … n``
+    numbered over the coordinates along the chain (fixed and ``<mimic>``
+    joints are not counted), or with ``naming="joints"`` named
+    ``q_<joint>`` after the URDF joints (``q_shoulder_pan_joint``; how other
+    characters are mapped: :mod:`symkin.io.urdf_names`). Every frame keeps
+    its link's name: ``steps[i-1].name`` is the child link of the i-th
+    joint, ``steps[i-1].joint_name`` the joint, ``base_name`` the root
+    link, and each can be given where a frame index is taken
+    (``chain.jacobian(frame="tool0")``, ``chain.transform("tool0", "base_link")``);
+    ``urdf_joints`` keeps each joint's name, type, links, origin and axis
+    as the file writes them.
 
     Parameters
     ----------
@@ -509,6 +460,9 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
     tip : str, optional
         The last link of the chain; needed where the tree branches, and
         allowed anywhere (the chain then ends at that link).
+    naming : {"numbered", "joints"}
+        ``"numbered"`` (default): ``theta_1``, ``d_2``, … in chain order;
+        ``"joints"``: ``q_<joint name>``.
     snap_pi, tol : optional
         The former keywords, still accepted: ``snap_pi=False`` is
         ``snap=False``; ``snap_pi=True, tol=x`` (or ``tol=x`` alone) is
@@ -519,7 +473,8 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
     URDFChain
         A :class:`~symkin.chain.SerialChain` whose ``snapped`` is a tuple
         of :class:`Snap` ``(joint, field, given, exact)``, one per number
-        read as other than its decimal.
+        read as other than its decimal, and whose ``urdf_joints`` is a
+        tuple of :class:`URDFJoint`, one per step.
 
     Raises
     ------
@@ -532,7 +487,9 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
         branch without ``tip`` or a ``tip`` that is not a link below the
         root, a number that is not finite or out of range, an unknown joint
         type, a bad ``<mimic>``, a zero axis, a ``snap`` that is not a bool
-        or a tolerance in (0, π/8).
+        or a tolerance in (0, π/8), a ``naming`` other than the two, and
+        with ``naming="joints"`` a joint name that gives no safe symbol or
+        the same symbol as another's.
 
     Examples
     --------
@@ -540,23 +497,41 @@ def from_urdf(source, snap=True, tip: str | None = None, *, snap_pi: bool | None
     >>> from_urdf('<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="prismatic">'
     ...           '<parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>').coordinates
     (d_1,)
+    >>> ur = '''<robot name="r"><link name="world"/><link name="base"/><link name="upper"/>
+    ...   <joint name="world_joint" type="fixed"><parent link="world"/><child link="base"/></joint>
+    ...   <joint name="shoulder_pan_joint" type="revolute"><parent link="base"/><child link="upper"/>
+    ...     <axis xyz="0 0 1"/></joint></robot>'''
+    >>> from_urdf(ur).coordinates, from_urdf(ur, naming="joints").coordinates
+    ((theta_1,), (q_shoulder_pan_joint,))
+    >>> arm = from_urdf(ur)
+    >>> arm.base_name, [(s.name, s.joint_name) for s in arm.steps], arm.check_index("upper")
+    ('world', [('base', 'world_joint'), ('upper', 'shoulder_pan_joint')], 2)
+    >>> arm.urdf_joints[1]
+    URDFJoint(name='shoulder_pan_joint', type='revolute', parent='base', child='upper', xyz='0 0 0', rpy='0 0 0', axis='0 0 1')
+    >>> arm.jacobian(frame="shoulder_pan_joint")
+    Traceback (most recent call last):
+    ...
+    symkin.FrameIndexError: 'shoulder_pan_joint' is a joint; its child link is 'upper' (frame 2)
     >>> from_urdf('<robot name="r"><link name="a"/></robot>', tip="nowhere")
     Traceback (most recent call last):
     ...
     symkin.RobotFileError: tip 'nowhere' is not a link of this URDF (links: 'a')
     """
     snapper = _Snapper(_snap_tolerance(snap, snap_pi, tol))
+    Numbering(naming)   # a bad naming= is refused before the file is read
     root = parse_xml(*read_xml(source), MAX_XML_DEPTH)
     if root.tag != "robot":
         raise RobotFileError(f"URDF root element must be <robot>, not <{str(root.tag)[:40]}>")
-    links, joints, child_of, children, root_link = _tree(root)
-    order = _path(joints, child_of, children, root_link, links, tip)
+    links, joints, child_of, children, root_link = read_tree(root)
+    order = chain_joints(joints, child_of, children, root_link, links, tip)
     if not order:
         raise RobotFileError("URDF has no joints")
-    steps = tuple(_steps(order, joints, snapper))
+    steps = tuple(_steps(order, joints, snapper, naming))
     place = {jn: i for i, jn in enumerate(order)}
     rank = {"xyz": 0, "rpy": 1, "axis": 2, "mimic offset": 3}
     snapped = sorted(snapper.changes, key=lambda c: (place[c.joint], rank[c.field.split("[")[0]], c.field))
-    return URDFChain(steps, check_label(root.get("name", "urdf-robot"), "the <robot> name"), snapped=tuple(snapped))
+    urdf_joints = tuple(_urdf_joint(joints[jn], jn, _kind(joints[jn], jn)) for jn in order)
+    return URDFChain(steps, check_label(root.get("name", "urdf-robot"), "the <robot> name"), base_name=root_link,
+                     snapped=tuple(snapped), urdf_joints=urdf_joints)
 
-public(URDFChain, from_urdf)  # symkin.URDFChain …: reprs and pickles name no internal module
+public(URDFChain, URDFJoint, from_urdf)  # symkin.URDFChain …: reprs and pickles name no internal module

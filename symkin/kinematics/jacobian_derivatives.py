@@ -69,7 +69,7 @@ __all__ = ["JacobianDot", "JacobianDotRates", "Hessian", "hessian", "jacobian_do
 def _label(kind, chain, frame):
     from ..core.latex import quantity
 
-    return quantity(kind, ref=chain.frame_label(frame) if chain is not None and frame else frame)
+    return quantity(kind, ref=chain.frame_tex_label(frame) if chain is not None and frame else frame)
 
 
 class JacobianDot(MatrixResult):

@@ -37,6 +37,7 @@ def fk_program(chain, frame: int = 0, progress: Callable | None = None) -> Progr
     >>> trig_equal(fk_program(arm).expand(), arm.transform(arm.n_frames))
     True
     """
+    frame = chain.check_index(frame)   # an index or a link name
     w = Walk(chain, progress)
     N = len(chain.steps)
     R, p = w.rotation(N), w.point(N)
@@ -89,6 +90,7 @@ def jacobian_program(chain, frame: int = 0, progress: Callable | None = None,
     ----------
     Ghosal, lecture 19, eqs. 13-18 (the columns are the rates' contributions).
     """
+    frame = chain.check_index(frame)   # an index or a link name
     w, cols = columns(chain, progress, max_ops)
     cols = coordinate_columns(chain, w, cols)
     J = sp.Matrix(6, len(cols), lambda r, c: cols[c][r]) if cols else sp.zeros(6, 0)
@@ -111,6 +113,7 @@ def twist_program(chain, frame: int = 0, progress: Callable | None = None) -> Pr
     >>> trig_equal(twist_program(arm).expand(), arm.link_velocities().base()[4].twist)
     True
     """
+    frame = chain.check_index(frame)   # an index or a link name
     J = jacobian_program(chain, frame, progress)
     rates = sp.Matrix([q.rate for q in chain.coordinates])
     return Program(J.assignments, J.outputs * rates, tuple(chain.coordinates) + tuple(rates), "twist", frame,

@@ -143,8 +143,8 @@ class FrameSequence(Sequence):
         doc = Derivation(title or f"{self._title} of {self._chain.name}")
         j = self._described_in
         for e in self._entries[1:]:
-            lab = self._chain.frame_label(e.frame)
-            ref = lab if j is None else self._chain.frame_label(j) if j else "0"
+            lab = self._chain.frame_tex_label(e.frame)
+            ref = lab if j is None else self._chain.frame_tex_label(j) if j else "0"
             for kind, attr in self._vectors:
                 doc.equation(quantity(kind, lab, ref), getattr(e, attr))
         return doc

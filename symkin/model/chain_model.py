@@ -51,7 +51,7 @@ from ..core.coordinates import Coordinate
 from ..core.simplification import matmul
 from ..core.simplification import simplify as _simplify
 from ..errors import DHError, FrameIndexError, InputTypeError, SizeLimitError
-from .dh import dh_link
+from .dh import dh_link, dh_parameters
 from .joints import Prismatic, Revolute, Step, rotation_part, transform, translation_part
 from .store import SLOT, store_of
 from ..lazy import public
@@ -84,15 +84,20 @@ class ChainModel:
         :func:`symkin.simplify` by default; any callable ``expr -> expr``
         (e.g. ``sympy.trigsimp``) or ``None`` for raw products. See
         :meth:`with_simplifier` (``simplify`` is its old name).
+    base_name : str or None
+        The name of frame {0} (a URDF's root link, ``"base_link"``), so that
+        it can be selected by name like the frames of the steps
+        (:meth:`check_index`); ``None`` where the source names none.
     """
 
     steps: tuple
     name: str = "chain"
     parameters: Mapping = field(default_factory=dict)
     simplifier: object = field(default=_simplify, repr=False)
+    base_name: str | None = field(default=None, kw_only=True)   # keyword-only: positions stay as in 0.1
 
     def __init__(self, steps=None, name: str = "chain", parameters: Mapping | None = None, simplifier=_simplify,
-                 *, links=None):
+                 *, links=None, base_name: str | None = None):
         if links is not None:  # symkin 0.1's keyword
             if steps is not None:
                 raise DHError("give the steps once: steps= (or links=, its old name), not both")
@@ -103,6 +108,7 @@ class ChainModel:
         object.__setattr__(self, "name", name)
         object.__setattr__(self, "parameters", {} if parameters is None else parameters)
         object.__setattr__(self, "simplifier", simplifier)
+        object.__setattr__(self, "base_name", base_name)
         self.__post_init__()
 
     def __post_init__(self):
@@ -156,7 +162,7 @@ class ChainModel:
     def _remake(self, steps, name, parameters, simplifier) -> "ChainModel":
         """A chain of this chain's class (or its ``derived_class``) with other fields."""
         cls = getattr(type(self), "derived_class", None) or type(self)
-        return cls(steps, name, parameters, simplifier)
+        return cls(steps, name, parameters, simplifier, base_name=self.base_name)
 
     def simplified(self, M):
         """``M`` through the chain's :attr:`simplifier` (as it is, for ``None``)."""
@@ -172,7 +178,7 @@ class ChainModel:
 
     @classmethod
     def from_dh(cls, rows: Sequence[Mapping], convention: str = "modified", name: str = "chain",
-                parameters: Mapping | None = None) -> "ChainModel":
+                parameters: Mapping | None = None, angles: str = "radians") -> "ChainModel":
         """Build a chain from Denavit–Hartenberg rows.
 
         Parameters
@@ -190,12 +196,20 @@ class ChainModel:
         name : str
         parameters : mapping, optional
             Numeric values of the symbolic parameters.
+        angles : {"radians", "degrees"}
+            The unit of the angle constants: ``alpha``, the constant term of
+            ``theta``, and the values of parameters used only there (lengths
+            are not angles). In radians a constant past 2π in magnitude is
+            refused as degrees (6.2832, a rounded 2π, is radians); in
+            degrees each is converted exactly, ``90`` to ``pi/2``. Joint
+            coordinates are never scaled (:mod:`symkin.core.angles`).
 
         Raises
         ------
         DHError
             For a row that is not a mapping, an unknown key, a coordinate in
-            both θ and d or in two rows, a coordinate in α or a.
+            both θ and d or in two rows, a coordinate in α or a; an angle
+            constant that looks like degrees (with the radian value to write).
 
         Examples
         --------
@@ -203,15 +217,17 @@ class ChainModel:
         >>> q1, d2 = coordinates("theta_1 d_2")
         >>> SerialChain.from_dh([{"theta": q1}, {"d": d2}]).kinds
         ('R', 'P')
+        >>> SerialChain.from_dh([{"theta": q1, "alpha": 90}], angles="degrees").steps[0].dh[1]
+        pi/2
         """
         if convention not in ("modified", "standard"):
             raise DHError(f"convention must be 'modified' or 'standard', not {convention!r}")
         if isinstance(rows, Mapping) or isinstance(rows, (str, bytes)):
             raise DHError("rows must be a sequence of mappings, one per frame")
-        links = tuple(dh_link(r, i, convention) for i, r in enumerate(rows, start=1))
+        links = tuple(dh_link(r, i, convention, angles) for i, r in enumerate(rows, start=1))
         if not links:
             raise DHError("a chain needs at least one row")
-        return cls(links, name, parameters or {})
+        return cls(links, name, dh_parameters(links, parameters, angles) or {})
 
     # -- structure ----------------------------------------------------------
     @property
@@ -238,13 +254,35 @@ class ChainModel:
     def dof(self) -> int:
         return len(self.coordinates)
 
-    def frame_label(self, i: int) -> str:
-        """Label of frame i in formulas: its link name (``Tool``) or its number.
+    def frame_label(self, i) -> str:
+        """The name of frame i: its link's name (``"shoulder_link"``, ``"Tool"``), else its number.
+
+        Frame 0 is :attr:`base_name` when the chain has one. For a label
+        inside LaTeX formulas (short, letters and digits only) see
+        :meth:`frame_tex_label`.
 
         Examples
         --------
         >>> from symkin.robots import planar_3r
         >>> [planar_3r().frame_label(i) for i in (0, 3, 4)]
+        ['0', '3', 'Tool']
+        """
+        i = self.check_index(i)
+        name = self.steps[i - 1].name if i > 0 else self.base_name
+        return name if name else str(i)
+
+    def frame_tex_label(self, i) -> str:
+        """The label of frame i in formulas: its name if letters and digits only (``Tool``), else its number.
+
+        The label goes into super- and subscripts (``{}^{0}\\mathbf{V}_{Tool}``),
+        so a link name such as ``shoulder_link`` or ``panda_link8`` is not
+        used there: the frame's number is. Frame 0 is always ``"0"``.
+        :meth:`frame_label` gives the name.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_3r
+        >>> [planar_3r().frame_tex_label(i) for i in (0, 3, 4)]
         ['0', '3', 'Tool']
         """
         i = self.check_index(i)
@@ -258,27 +296,76 @@ class ChainModel:
                 return i
         raise KeyError(f"{q} is not a joint variable of {self.name}")
 
+    def frame_names(self) -> dict:
+        """``{name: frame index}`` of the named frames (frame 0 under :attr:`base_name`), in order.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_3r
+        >>> planar_3r().frame_names()
+        {'Tool': 4}
+        """
+        names = {} if not self.base_name else {self.base_name: 0}
+        for i, step in enumerate(self.steps, start=1):
+            if step.name:
+                names.setdefault(step.name, i)
+        return names
+
     def check_index(self, i, what="frame") -> int:
-        """Frame ``i`` as an index ``0 … n_frames`` (negative counts from the end), or a clear error.
+        """Frame ``i`` as an index ``0 … n_frames``, or a clear error.
+
+        ``i`` is an int (negative counts from the end) or the name of a
+        frame: a link's name (``"tool0"``, the name of a step), or
+        :attr:`base_name` for frame 0.
 
         Raises
         ------
         FrameIndexError
-            For a non-integer or an index out of range (the message gives the range).
+            For an index out of range (the message gives the range), a name
+            that is no frame's (the message lists the names; for a joint's
+            name it gives the joint's child link), a name two frames share,
+            or anything else.
 
         Examples
         --------
-        >>> from symkin.robots import planar_2r
+        >>> from symkin.robots import planar_2r, planar_3r
         >>> planar_2r().check_index(-1), planar_2r().n_frames
         (3, 3)
+        >>> planar_3r().check_index("Tool")
+        4
         """
+        if isinstance(i, str):
+            return self._named_index(i, what)
         if isinstance(i, bool) or not isinstance(i, int):
-            raise FrameIndexError(f"{what} index must be an int, got {i!r}")
+            raise FrameIndexError(f"{what} must be an int index or a link name, got {i!r}")
         if i < 0:
             i += self.n_frames + 1
         if not 0 <= i <= self.n_frames:
             raise FrameIndexError(f"{what} {i} is out of range: {self.name} has frames 0 … {self.n_frames}")
         return i
+
+    def _named_index(self, s: str, what: str) -> int:
+        hits = [i for i, step in enumerate(self.steps, start=1) if step.name == s]
+        if self.base_name is not None and self.base_name == s:
+            hits.insert(0, 0)
+        if len(hits) == 1:
+            return hits[0]
+        shown = _short(s)
+        if hits:
+            raise FrameIndexError(f"{what} {shown} is ambiguous: frames {', '.join(map(str, hits))} of {self.name} "
+                                  "have that name; give the index")
+        for i, step in enumerate(self.steps, start=1):
+            if step.joint_name is not None and step.joint_name == s:
+                child = f"its child link is {_short(step.name)} (frame {i})" if step.name else f"it moves frame {i}"
+                raise FrameIndexError(f"{shown} is a joint; {child}")
+        names = self.frame_names()
+        if not names:
+            raise FrameIndexError(f"{what} {shown}: {self.name} names no frames; give an index 0 … {self.n_frames}")
+        listed = [f"{_short(n)} ({k})" for n, k in names.items()]
+        more = len(listed) - 10
+        listed = ", ".join(listed[:10]) + (f", … ({more} more)" if more > 0 else "")
+        raise FrameIndexError(f"{what} {shown} is not a link of {self.name}; its frames are {listed}, "
+                              f"or an index 0 … {self.n_frames}")
 
     _check_index = check_index  # symkin 0.1's name
 
@@ -374,11 +461,17 @@ class ChainModel:
             elif isinstance(j, Prismatic):
                 j = Prismatic(j.displacement.xreplace(rep), j.axis.xreplace(rep))
             dh = None if link.dh is None else (link.dh[0],) + tuple(sp.sympify(x).xreplace(rep) for x in link.dh[1:])
-            new_links.append(Step(j, link.pre.xreplace(rep), link.post.xreplace(rep), link.name, dh))
+            new_links.append(Step(j, link.pre.xreplace(rep), link.post.xreplace(rep), link.name, dh, link.joint_name))
         return self._remake(tuple(new_links), self.name, {}, self.simplifier)
 
     def __repr__(self) -> str:
         kinds = "".join(k if k != "fixed" else "F" for k in self.kinds)
         return f"{type(self).__name__}({self.name!r}, {kinds}, dof={self.dof})"
+
+def _short(name) -> str:
+    """``repr`` of a name, cut short (messages stay one line)."""
+    r = repr(name)
+    return r if len(r) <= 60 else r[:57] + "...'"
+
 
 public(ChainModel)  # symkin.ChainModel: reprs and pickles name no internal module

@@ -14,12 +14,13 @@ from collections.abc import Mapping
 
 import sympy as sp
 
+from ..core.angles import angle_value, check_unit
 from ..core.coordinates import Coordinate
 from ..errors import DHError
 from .joints import Fixed, Prismatic, Revolute, Step, transform
 from ..spatial.rotations import rot_x, rot_z
 
-__all__ = ["DH_KEYS", "dh_link"]
+__all__ = ["DH_KEYS", "dh_link", "dh_parameters"]
 
 #: Keys a DH row may have (missing keys are 0).
 DH_KEYS = ("alpha", "a", "d", "theta")
@@ -55,7 +56,13 @@ def _row_value(row, key, i):
     return v
 
 
-def dh_link(row, i: int, convention: str) -> Step:
+def _dh_angle(v, key, i, angles):
+    """Row ``i``'s ``key`` (an angle) checked in radians or converted from degrees, as a :class:`DHError`."""
+    return angle_value(v, f"row {i}: {key}", angles, fix='pass angles="degrees" to from_dh',
+                       declared='angles="degrees" was given', error=DHError)
+
+
+def dh_link(row, i: int, convention: str, angles: str = "radians") -> Step:
     """The :class:`~symkin.model.joints.Step` of DH row ``i`` (a mapping of :data:`DH_KEYS`, ``name``, ``joint``).
 
     Parameters
@@ -68,6 +75,11 @@ def dh_link(row, i: int, convention: str) -> Step:
     i : int
         The row's number, for messages.
     convention : {"modified", "standard"}
+    angles : {"radians", "degrees"}
+        The unit of the angle constants (``alpha``, the constant term of
+        ``theta``): in radians one past 2π in magnitude is refused as
+        degrees (:mod:`symkin.core.angles`); in degrees each is converted
+        exactly (``90`` to ``pi/2``). Symbols are never scaled.
 
     Returns
     -------
@@ -78,7 +90,9 @@ def dh_link(row, i: int, convention: str) -> Step:
     DHError
         Naming the row and the problem: an unknown key (with a hint), a
         string, a non-real value, a coordinate in α or a, in both θ and d,
-        or two in one row, a declared joint kind that disagrees.
+        or two in one row, a declared joint kind that disagrees; an angle
+        constant past 2π in radians (it looks like degrees), ``pi`` or a
+        constant past 360 in degrees.
 
     Examples
     --------
@@ -94,11 +108,18 @@ def dh_link(row, i: int, convention: str) -> Step:
     Traceback (most recent call last):
     ...
     symkin.DHError: row 2: unknown key 'r' ('r' is another name for the link length; use 'a')
+    >>> dh_link({"alpha": 90, "theta": t1}, 1, "modified")
+    Traceback (most recent call last):
+    ...
+    symkin.DHError: row 1: alpha = 90 looks like degrees (larger than 2*pi in magnitude); write pi/2 or pass angles="degrees" to from_dh
+    >>> dh_link({"alpha": 90, "theta": t1}, 1, "modified", angles="degrees").pre[1, 2]
+    -1
 
     References
     ----------
     Ghosal, lecture 19, eqs. 13–16 (the joint axis along ``ẑ_i``).
     """
+    check_unit(angles, "angles", DHError)
     if not isinstance(row, Mapping):
         raise DHError(f"row {i} must be a mapping with keys {', '.join(DH_KEYS)}, got {type(row).__name__}: {row!r}")
     unknown = [k for k in row if k not in DH_KEYS + _ROW_EXTRA_KEYS]
@@ -107,6 +128,7 @@ def dh_link(row, i: int, convention: str) -> Step:
         hint = _KEY_HINTS.get(str(k).lower(), f"allowed keys are {', '.join(DH_KEYS + _ROW_EXTRA_KEYS)}")
         raise DHError(f"row {i}: unknown key {k!r} ({hint})")
     alpha, a, d, theta = (_row_value(row, k, i) for k in DH_KEYS)
+    alpha, theta = (_dh_angle(v, key, i, angles) for key, v in (("alpha", alpha), ("theta", theta)))
     for key, v in (("alpha", alpha), ("a", a)):
         if v.atoms(Coordinate):
             raise DHError(f"row {i}: {key} = {v} contains a joint coordinate; only theta (R) or d (P) may")
@@ -154,3 +176,70 @@ def dh_link(row, i: int, convention: str) -> Step:
     if name is not None and not isinstance(name, str):
         raise DHError(f"row {i}: name must be a string, got {name!r}")
     return Step(joint, pre, post, name, (convention, alpha, a, d, theta))
+
+
+def dh_parameters(steps, parameters, angles: str = "radians") -> dict:
+    """The values of DH parameters, those used only in angles checked (radians) or converted (degrees).
+
+    A parameter that appears in ``alpha`` or ``theta`` of a row but in no
+    ``a`` or ``d`` is an angle: its value follows the rule of
+    :func:`dh_link` (:mod:`symkin.core.angles`). One used both in an angle
+    and a length is checked as an angle in radians and refused in degrees
+    (its value has no one unit). Other values are kept as they are.
+
+    Parameters
+    ----------
+    steps : sequence of Step
+        Steps built by :func:`dh_link` (their ``dh`` tuples are read).
+    parameters : mapping or None
+        ``{symbol or name: value}``.
+    angles : {"radians", "degrees"}
+
+    Returns
+    -------
+    dict
+        The same keys, angle values converted to radians in degrees.
+
+    Raises
+    ------
+    DHError
+        Naming the parameter, its value and the fix.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin import coordinates
+    >>> from symkin.model.dh import dh_link, dh_parameters
+    >>> (q,), beta = coordinates("q"), sp.Symbol("beta", real=True)
+    >>> steps = [dh_link({"alpha": beta, "theta": q}, 1, "modified")]
+    >>> dh_parameters(steps, {beta: 90}, "degrees")
+    {beta: pi/2}
+    """
+    check_unit(angles, "angles", DHError)
+    if not parameters:
+        return {} if parameters is None else parameters
+    in_angles, in_lengths = set(), set()
+    for step in steps:
+        if step.dh is None:
+            continue
+        _, alpha, a, d, theta = step.dh
+        in_angles |= {str(x) for x in alpha.free_symbols | theta.free_symbols}
+        in_lengths |= {str(x) for x in a.free_symbols | d.free_symbols}
+    out = {}
+    for k, v in parameters.items():
+        name = str(k)
+        where = f"parameters[{name!r}]"
+        if name in in_angles and name in in_lengths and angles == "degrees":
+            raise DHError(f"{where} = {v}: {name!r} is used both in an angle and in a length, so its value has no "
+                          'one unit; with angles="degrees" give them separate parameters')
+        if name in in_angles:
+            try:
+                v = angle_value(v, where, angles, fix='pass angles="degrees" to from_dh',
+                                declared='angles="degrees" was given', error=DHError)
+            except DHError as exc:
+                if name not in in_lengths:
+                    raise
+                raise DHError(f"{exc} ({name!r} is used both in an angle and in a length: "
+                              "give them separate parameters if the length is meant)") from None
+        out[k] = v
+    return out

@@ -360,6 +360,23 @@ class Step:
     (symkin 0.1 called it ``Link``; that name is left for the rigid body
     attached to frame {i}, and stays importable as an alias.)
 
+    Attributes
+    ----------
+    joint : Joint
+    pre, post : sympy.ImmutableMatrix
+        The constant transforms before and after the joint's motion.
+    name : str or None
+        The name of frame {i}: its link's name (a URDF chain names every
+        frame after its child link, ``"shoulder_link"``); frames can be
+        selected by it (``chain.jacobian(frame="tool0")``).
+    dh : tuple or None
+        ``(convention, alpha, a, d, theta)`` when built from a DH row.
+    joint_name : str or None
+        The name of the joint that moves frame {i} (a URDF joint's,
+        ``"shoulder_pan_joint"``); ``None`` where the source names none.
+        Added last, so steps built positionally and pickles of older
+        versions (which have none) keep working.
+
     Examples
     --------
     >>> from symkin import coordinates
@@ -374,6 +391,7 @@ class Step:
     post: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix.eye(4))
     name: str | None = None
     dh: tuple | None = None  # (convention, alpha, a, d, theta) when built from a DH row
+    joint_name: str | None = None  # the URDF joint's name (``name`` is its child link's); last, for old pickles
 
     @property
     def kind(self) -> str:

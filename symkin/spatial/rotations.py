@@ -14,6 +14,14 @@ Conventions
 
 All results are ``sympy.ImmutableMatrix``.
 
+Angles are radians; every function here takes ``unit="degrees"`` to convert
+numbers exactly (``90`` to ``pi/2``), and in radians a numeric angle past
+2π in magnitude is refused as degrees -- ``euler("ZYZ", (90, 0, 0))`` would
+otherwise build ``cos(90)`` (the rule of :mod:`symkin.core.angles`; 6.2832,
+a rounded 2π, is radians; symbols are never touched). The keyword is
+``unit``, not ``angles`` as in :meth:`~symkin.model.chain_model.ChainModel.from_dh`,
+because ``angles`` already names :func:`euler`'s three values.
+
 References
 ----------
 Ghosal, *Velocity and Static Analysis of Manipulators*, eq. 5 (Z-Y-Z Euler
@@ -34,6 +42,7 @@ from collections.abc import Sequence
 import numpy as np
 import sympy as sp
 
+from ..core.angles import angle_value, check_unit
 from ..errors import AxisError, NotARotationError, NotSkewSymmetricError, ShapeError, UnknownSequenceError
 from ..lazy import public
 
@@ -126,8 +135,27 @@ def as_vector3(v, what: str = "vector") -> sp.ImmutableMatrix:
     return m
 
 
-def rot_x(angle) -> sp.ImmutableMatrix:
+def _angle(angle, where: str, unit: str):
+    """``angle`` checked (radians) or converted exactly (degrees) by the rule of :mod:`symkin.core.angles`."""
+    return angle_value(angle, where, check_unit(unit, "unit"), fix='pass unit="degrees"',
+                       declared='unit="degrees" was given')
+
+
+def rot_x(angle, unit: str = "radians") -> sp.ImmutableMatrix:
     """Right-handed rotation about the X axis.
+
+    Parameters
+    ----------
+    angle : number or expression
+    unit : {"radians", "degrees"}
+        In radians a numeric angle (or the constant term of an expression)
+        past 2π in magnitude is refused as degrees; in degrees it is
+        converted exactly (``90`` to ``pi/2``). See :mod:`symkin.core.angles`.
+
+    Raises
+    ------
+    InputError
+        For a number past 2π in radians (it looks like degrees).
 
     Examples
     --------
@@ -139,12 +167,26 @@ def rot_x(angle) -> sp.ImmutableMatrix:
     [0, cos(t), -sin(t)],
     [0, sin(t),  cos(t)]])
     """
+    angle = _angle(angle, "rot_x: angle", unit)
     c, s = sp.cos(angle), sp.sin(angle)
     return sp.ImmutableMatrix([[1, 0, 0], [0, c, -s], [0, s, c]])
 
 
-def rot_y(angle) -> sp.ImmutableMatrix:
+def rot_y(angle, unit: str = "radians") -> sp.ImmutableMatrix:
     """Right-handed rotation about the Y axis.
+
+    Parameters
+    ----------
+    angle : number or expression
+    unit : {"radians", "degrees"}
+        In radians a numeric angle (or the constant term of an expression)
+        past 2π in magnitude is refused as degrees; in degrees it is
+        converted exactly (``90`` to ``pi/2``). See :mod:`symkin.core.angles`.
+
+    Raises
+    ------
+    InputError
+        For a number past 2π in radians (it looks like degrees).
 
     Examples
     --------
@@ -156,12 +198,26 @@ def rot_y(angle) -> sp.ImmutableMatrix:
     [      0, 1,      0],
     [-sin(t), 0, cos(t)]])
     """
+    angle = _angle(angle, "rot_y: angle", unit)
     c, s = sp.cos(angle), sp.sin(angle)
     return sp.ImmutableMatrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
 
 
-def rot_z(angle) -> sp.ImmutableMatrix:
+def rot_z(angle, unit: str = "radians") -> sp.ImmutableMatrix:
     """Right-handed rotation about the Z axis.
+
+    Parameters
+    ----------
+    angle : number or expression
+    unit : {"radians", "degrees"}
+        In radians a numeric angle (or the constant term of an expression)
+        past 2π in magnitude is refused as degrees; in degrees it is
+        converted exactly (``90`` to ``pi/2``). See :mod:`symkin.core.angles`.
+
+    Raises
+    ------
+    InputError
+        For a number past 2π in radians (it looks like degrees).
 
     Examples
     --------
@@ -173,6 +229,7 @@ def rot_z(angle) -> sp.ImmutableMatrix:
     [1,  0, 0],
     [0,  0, 1]])
     """
+    angle = _angle(angle, "rot_z: angle", unit)
     c, s = sp.cos(angle), sp.sin(angle)
     return sp.ImmutableMatrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
@@ -180,8 +237,10 @@ def rot_z(angle) -> sp.ImmutableMatrix:
 ELEMENTARY = {"X": rot_x, "Y": rot_y, "Z": rot_z}
 
 
-def rot_axis(name: str, angle) -> sp.ImmutableMatrix:
+def rot_axis(name: str, angle, unit: str = "radians") -> sp.ImmutableMatrix:
     """Elementary rotation about a named axis ``"X"``, ``"Y"`` or ``"Z"``.
+
+    ``unit`` is as in :func:`rot_x`.
 
     Examples
     --------
@@ -190,9 +249,10 @@ def rot_axis(name: str, angle) -> sp.ImmutableMatrix:
     True
     """
     try:
-        return ELEMENTARY[name.upper()](angle)
+        rotate = ELEMENTARY[name.upper()]
     except (KeyError, AttributeError):
         raise AxisError(f"unknown axis {name!r}: expected 'X', 'Y' or 'Z'") from None
+    return rotate(angle, unit)
 
 
 def skew(v) -> sp.ImmutableMatrix:
@@ -274,7 +334,7 @@ def vee(S, check: bool = True) -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix([S[2, 1], S[0, 2], S[1, 0]])
 
 
-def rot(axis, angle) -> sp.ImmutableMatrix:
+def rot(axis, angle, unit: str = "radians") -> sp.ImmutableMatrix:
     """Rotation by ``angle`` about a unit ``axis`` (Rodrigues' formula).
 
     ``R(k, θ) = exp([k] θ) = I + sin θ [k] + (1 - cos θ) [k]²``.
@@ -286,11 +346,16 @@ def rot(axis, angle) -> sp.ImmutableMatrix:
         ``(1/√2, 1/√2, 0)``); a symbolic axis is taken to be of unit length
         already -- that is the caller's promise, it cannot be checked.
     angle : expression
+    unit : {"radians", "degrees"}
+        As in :func:`rot_x`: a number past 2π in radians is refused as
+        degrees; ``"degrees"`` converts exactly.
 
     Raises
     ------
     AxisError
         For a zero-length numeric axis or an unknown axis name.
+    InputError
+        For an angle that looks like degrees in radians.
 
     References
     ----------
@@ -305,7 +370,8 @@ def rot(axis, angle) -> sp.ImmutableMatrix:
     True
     """
     if isinstance(axis, str):
-        return rot_axis(axis, angle)
+        return rot_axis(axis, angle, unit)
+    angle = _angle(angle, "rot: angle", unit)
     k = as_vector3(axis, "rotation axis")
     if all(e.is_number for e in k):
         n2 = sum((e**2 for e in k), sp.S.Zero)
@@ -350,11 +416,21 @@ def parse_sequence(seq: str) -> tuple[str, str, str]:
     return (s[0], s[1], s[2])
 
 
-def euler_factors(seq: str, angles: Sequence, intrinsic: bool = True) -> list[tuple[str, object]]:
+def euler_factors(seq: str, angles: Sequence, intrinsic: bool = True,
+                  unit: str = "radians") -> list[tuple[str, object]]:
     """The elementary factors of an Euler rotation, left to right.
 
     Returns ``[(axis, angle), ...]`` with ``R = Π rot_axis(axis, angle)`` in
     that order: the sequence itself when intrinsic, reversed when extrinsic.
+    The angles are checked or converted as ``unit`` says (see :func:`euler`):
+    every Euler-angle function (:func:`symkin.euler_rate_matrix`, the
+    analytical Jacobian) refuses a number past 2π through it.
+
+    Raises
+    ------
+    UnknownSequenceError, ShapeError
+    InputError
+        For an angle that looks like degrees in radians.
 
     Examples
     --------
@@ -369,11 +445,13 @@ def euler_factors(seq: str, angles: Sequence, intrinsic: bool = True) -> list[tu
         raise ShapeError(f"Euler angles must be a sequence of 3 angles, got {angles!r}") from None
     if len(angles) != 3:
         raise ShapeError(f"Euler sequence {''.join(axes)} needs exactly 3 angles, got {len(angles)}")
+    name = "".join(axes)
+    angles = tuple(_angle(a, f"Euler {name}: angle {k}", unit) for k, a in enumerate(angles, start=1))
     pairs = list(zip(axes, angles))
     return pairs if intrinsic else pairs[::-1]
 
 
-def euler(seq: str, angles: Sequence, intrinsic: bool = True) -> sp.ImmutableMatrix:
+def euler(seq: str, angles: Sequence, intrinsic: bool = True, unit: str = "radians") -> sp.ImmutableMatrix:
     """Rotation matrix of Euler angles for any of the twelve sequences.
 
     Parameters
@@ -386,6 +464,11 @@ def euler(seq: str, angles: Sequence, intrinsic: bool = True) -> sp.ImmutableMat
     intrinsic : bool
         ``True`` (moving axes): ``R = R_1(a1) R_2(a2) R_3(a3)``, post-multiplied.
         ``False`` (fixed axes): ``R = R_3(a3) R_2(a2) R_1(a1)``, pre-multiplied.
+    unit : {"radians", "degrees"}
+        In radians (the default) a numeric angle past 2π in magnitude is
+        refused as degrees (6.2832, a rounded 2π, is radians); in degrees
+        every number is converted exactly, ``90`` to ``pi/2``. Symbols are
+        never scaled.
 
     Returns
     -------
@@ -402,8 +485,15 @@ def euler(seq: str, angles: Sequence, intrinsic: bool = True) -> sp.ImmutableMat
     >>> a, b, g = coordinates("alpha beta gamma")
     >>> euler("ZYZ", (a, b, g))[:, 2].T
     Matrix([[sin(beta)*cos(alpha), sin(alpha)*sin(beta), cos(beta)]])
+    >>> import sympy as sp
+    >>> euler("ZYZ", (90, 0, 0), unit="degrees") == euler("ZYZ", (sp.pi / 2, 0, 0))
+    True
+    >>> euler("ZYZ", (90, 0, 0))
+    Traceback (most recent call last):
+    ...
+    symkin.InputError: Euler ZYZ: angle 1 = 90 looks like degrees (larger than 2*pi in magnitude); write pi/2 or pass unit="degrees"
     """
-    factors = euler_factors(seq, angles, intrinsic)
+    factors = euler_factors(seq, angles, intrinsic, unit)
     R = sp.eye(3)
     for axis, angle in factors:
         R = R * ELEMENTARY[axis](angle)

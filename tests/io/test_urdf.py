@@ -83,12 +83,12 @@ def _drivers(J, path):
     """The URDF joint behind each symkin coordinate, and the coordinate names symkin should give."""
     own = [jn for jn in path if J[jn]["type"] != "fixed" and J[jn]["mimic"] is None]
     names, out = [], []
-    for i, jn in enumerate(path, start=1):
+    for jn in path:
         src = jn if J[jn]["mimic"] is None else J[jn]["mimic"][0]
         if J[jn]["type"] == "fixed" or src in out or (src != jn and src in own):
             continue
-        out.append(src)
-        names.append(("d_" if J[src]["type"] == "prismatic" else "theta_") + str(i))
+        out.append(src)   # numbered over the coordinates, not over all joints (issue 25.1)
+        names.append(("d_" if J[src]["type"] == "prismatic" else "theta_") + str(len(names) + 1))
     return out, names
 
 
@@ -252,8 +252,9 @@ def _without_mimic(text):
 @pytest.mark.parametrize("path,tip", [(ARM, "left_fingertip"), (TORSO, "l_tool"), (TORSO, "l_finger_mirror")])
 def test_mimic_is_the_independent_chain_with_the_angle_substituted(path, tip, rng):
     text = open(path).read()
-    mim = from_urdf(text, tip=tip).with_simplify(None)
-    ind = from_urdf(_without_mimic(text), tip=tip).with_simplify(None)
+    # named after the joints: the same joint has the same symbol in both files (numbers shift without the mimics)
+    mim = from_urdf(text, tip=tip, naming="joints").with_simplify(None)
+    ind = from_urdf(_without_mimic(text), tip=tip, naming="joints").with_simplify(None)
     J = _joints(text, SNAP_TOL)
     steps = chain_path(J, tip)
     on_chain = [jn for jn in steps if J[jn]["mimic"] and J[jn]["mimic"][0] in steps]
@@ -267,7 +268,9 @@ def test_mimic_is_the_independent_chain_with_the_angle_substituted(path, tip, rn
             step = mim.links[k].joint
             q_src = var[src] if src in steps else (step.variable or step.source)   # off the chain: carried here
             sub[var[jn]] = sp.Float(mult) * q_src + sp.Float(off)
-    assert set(mim.coordinates) == set(ind.coordinates) - {var[jn] for jn in on_chain}
+    carried = {var[jn]: mim.links[k].joint.variable for k, jn in enumerate(steps)
+               if J[jn]["mimic"] and J[jn]["mimic"][0] not in steps}   # off the chain: the source's symbol
+    assert set(mim.coordinates) == {carried.get(v, v) for v in ind.coordinates} - {var[jn] for jn in on_chain}
     q, full = list(mim.coordinates), list(ind.coordinates)
     f_mim = sp.lambdify([q], mim.transform(mim.n_frames), "numpy", cse=True)
     f_sub = sp.lambdify([q], ind.transform(ind.n_frames).xreplace(sub), "numpy", cse=True)
@@ -292,9 +295,9 @@ def test_mimic_before_its_joint_and_off_the_branch():
     before = from_urdf('<robot name="r"><link name="a"/><link name="b"/><link name="c"/>' + joint("j1", "a", "b", '<mimic joint="j2" multiplier="2" offset="0.5"/>')
                        + joint("j2", "b", "c") + "</robot>")
     t2, = before.coordinates
-    assert before.kinds == ("mimic", "R") and str(t2) == "theta_2"
+    assert before.kinds == ("mimic", "R") and str(t2) == "theta_1"   # numbered over coordinates (was theta_2)
     assert before.links[0].joint.source == t2 and before.links[0].joint.driven.angle == 2 * t2 + sp.Rational(1, 2)
-    # jm mimics j1, which is on the other branch: jm carries j1's coordinate (named by jm's place)
+    # jm mimics j1, which is on the other branch: jm carries j1's coordinate (the first number)
     off = from_urdf(f'<robot name="r">{links}' + joint("j1", "a", "b") + joint("jm", "a", "c", '<mimic joint="j1" multiplier="-1"/>')
                     + joint("j3", "c", "d") + "</robot>", tip="d")
     assert off.kinds == ("R", "R") and [str(q) for q in off.coordinates] == ["theta_1", "theta_2"]
