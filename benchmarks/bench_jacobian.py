@@ -57,7 +57,8 @@ import sympy as sp
 from sympy.core.cache import clear_cache
 
 from _common import ROBOTS, agree, cpu, dh_matrix, ops, random_point  # benchmarks/_common.py
-from symkin.kinematics.jacobian import compact_jacobian, determinant
+from symkin.kinematics.jacobian import compact_jacobian
+from symkin.kinematics.singular_chain import determinant
 from symkin.core.simplification import count_ops_cse
 
 RTB_MODELS = {"puma560": "Puma560", "ur5": "UR5"}

@@ -33,7 +33,8 @@ from dataclasses import dataclass
 
 from .core.simplification import CHAIN
 from .lazy import public
-from .kinematics import accelerations, analytical, inverse, jacobian, jacobian_derivatives, statics, velocities
+from .kinematics import (accelerations, analytical, inverse, jacobian, jacobian_derivatives, singular_chain, statics,
+                         velocities)
 from .model.chain_model import ChainModel
 from .model.dh import DH_KEYS
 from .model.joints import Fixed, Joint, Link, Prismatic, Revolute, Step, transform
@@ -50,7 +51,28 @@ class SerialChain(ChainModel):
     :meth:`~symkin.model.chain_model.ChainModel.from_dh` to build one from
     a DH table. Each method below calls the free function of
     :mod:`symkin.kinematics` it names, with this chain as the model.
+
+    A frame (``frame=``, ``link=``) is an index ``0 … N`` (negative from the
+    end) or a frame's name: its link's name (a URDF chain's ``"tool0"``),
+    resolved by :meth:`~symkin.model.chain_model.ChainModel.check_index`.
     """
+
+    def with_tool(self, rotation=None, offset=None, name: str = "Tool") -> "SerialChain":
+        """A new chain with a fixed tool frame {Tool} appended; see :func:`symkin.model.tool.with_tool`.
+
+        ``rotation`` (3×3, checked) and ``offset`` (3-vector) place the tool
+        in the last frame; the tail costs the closed forms nothing.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> arm = planar_2r().with_tool(offset=(1, 0, 0))
+        >>> arm.frame_label(-1), arm.jacobian().shape
+        ('Tool', (6, 2))
+        """
+        from .model.tool import with_tool
+
+        return with_tool(self, rotation, offset, name)
 
     def link_velocities(self, simplify=CHAIN, progress=None, form: str = "closed"):
         """Velocities of every frame by outward propagation (eqs. 13–16).
@@ -95,7 +117,7 @@ class SerialChain(ChainModel):
         """
         return accelerations.link_accelerations(self, simplify, progress)
 
-    def jacobian(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
+    def jacobian(self, frame: int | str = 0, point=None, link: int | str | None = None, task=None, form: str = "auto",
                  progress=None):
         """Geometric Jacobian ``[V; ω] = J q̇``; see :func:`symkin.kinematics.jacobian.jacobian`.
 
@@ -124,7 +146,7 @@ class SerialChain(ChainModel):
         """
         return jacobian.jacobian(self, frame, point, link, task=task, form=form, progress=progress)
 
-    def jacobian_dot(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
+    def jacobian_dot(self, frame: int | str = 0, point=None, link: int | str | None = None, task=None, form: str = "auto",
                      progress=None):
         """``J̇``, the time derivative of :meth:`jacobian` (same arguments); see :func:`symkin.kinematics.jacobian_derivatives.jacobian_dot`.
 
@@ -139,7 +161,7 @@ class SerialChain(ChainModel):
         """
         return jacobian_derivatives.jacobian_dot(self, frame, point, link, task, form=form, progress=progress)
 
-    def jacobian_dot_rates(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
+    def jacobian_dot_rates(self, frame: int | str = 0, point=None, link: int | str | None = None, task=None, form: str = "auto",
                            progress=None):
         """``J̇ q̇``, the velocity-product term of ``V̇ = J q̈ + J̇ q̇``; see :func:`symkin.kinematics.jacobian_derivatives.jacobian_dot_rates`.
 
@@ -151,7 +173,7 @@ class SerialChain(ChainModel):
         """
         return jacobian_derivatives.jacobian_dot_rates(self, frame, point, link, task, form=form, progress=progress)
 
-    def hessian(self, frame: int = 0, point=None, link: int | None = None, task=None, form: str = "auto",
+    def hessian(self, frame: int | str = 0, point=None, link: int | str | None = None, task=None, form: str = "auto",
                 progress=None):
         """The kinematic Hessian ``∂J/∂q`` (``n × rows × n``); see :func:`symkin.kinematics.jacobian_derivatives.hessian`.
 
@@ -163,7 +185,7 @@ class SerialChain(ChainModel):
         """
         return jacobian_derivatives.hessian(self, frame, point, link, task, form=form, progress=progress)
 
-    def inverse_jacobian(self, frame: int | None = None, task=None):
+    def inverse_jacobian(self, frame: int | str | None = None, task=None):
         """Closed-form ``J⁻¹`` of a square Jacobian, with its singular set; see :func:`symkin.kinematics.inverse.inverse_jacobian`.
 
         Derived once per ``(frame, task)`` and kept in the chain's store; so is the
@@ -178,12 +200,13 @@ class SerialChain(ChainModel):
         """
         return inverse.inverse_jacobian(self, frame, task)
 
-    def joint_rates(self, twist, frame: int | None = None, task=None, at=None):
+    def joint_rates(self, twist, frame: int | str | None = None, task=None, at=None, angles: str = "radians"):
         """``q̇ = J⁻¹ V`` for a desired twist; see :func:`symkin.kinematics.inverse.joint_rates`.
 
         The inverse is this chain's :meth:`inverse_jacobian` (derived on the
         first call, then reused), so calls at many configurations only
-        evaluate it.
+        evaluate it. ``angles`` is the unit of the revolute values in ``at``:
+        in radians one past 2π is refused as degrees, ``"degrees"`` converts.
 
         Examples
         --------
@@ -191,9 +214,9 @@ class SerialChain(ChainModel):
         >>> planar_2r().joint_rates([0, 1], at={"theta_1": 0, "theta_2": 1.2}).shape
         (2,)
         """
-        return inverse.joint_rates(self, twist, frame, task, at)
+        return inverse.joint_rates(self, twist, frame, task, at, angles=angles)
 
-    def inverse_velocity(self, frame: int = 0, point=None, task=None, backend: str = "c-or-numpy", params=None):
+    def inverse_velocity(self, frame: int | str = 0, point=None, task=None, backend: str = "c-or-numpy", params=None):
         """Numeric pseudo-inverse, damped least squares, null space, manipulability; see :class:`symkin.kinematics.inverse.InverseVelocity`.
 
         Examples
@@ -204,12 +227,12 @@ class SerialChain(ChainModel):
         """
         return inverse.InverseVelocity(self, frame, point, task, backend, params)
 
-    def analytical_jacobian(self, euler: str = "ZYX", frame: int = 0, intrinsic: bool = True, angles=None):
+    def analytical_jacobian(self, euler: str = "ZYX", frame: int | str = 0, intrinsic: bool = True, angles=None):
         """Analytical Jacobian of the pose of {N} relative to ``frame``; see :func:`symkin.kinematics.analytical.analytical_jacobian`."""
         return analytical.analytical_jacobian(self, euler, frame, intrinsic, angles)
 
     def singularities(self, task=None, rows=None, gram: bool = False):
-        """Singular set of the chain's Jacobian; see :func:`symkin.kinematics.jacobian.singularities`.
+        """Singular set of the chain's Jacobian; see :func:`symkin.kinematics.singular_chain.singularities`.
 
         Examples
         --------
@@ -218,13 +241,13 @@ class SerialChain(ChainModel):
         >>> s.task, [str(c) for c in s]
         (('v_x', 'v_y', 'v_z', 'omega_z'), ['sin(theta_2) = 0  (theta_2 = 0, pi)'])
         """
-        return jacobian.singularities(self, task=task, rows=rows, gram=gram)
+        return singular_chain.singularities(self, task=task, rows=rows, gram=gram)
 
-    def point_velocity(self, link: int, point=None, frame: int = 0):
+    def point_velocity(self, link: int | str, point=None, frame: int | str = 0):
         """``[V; ω]`` of a point fixed in ``link``; see :func:`symkin.kinematics.jacobian.point_velocity`."""
         return jacobian.point_velocity(self, link, point, frame)
 
-    def joint_forces(self, force, moment, frame: int | None = None, method: str = "jacobian", form: str = "auto"):
+    def joint_forces(self, force, moment, frame: int | str | None = None, method: str = "jacobian", form: str = "auto"):
         """Joint torques/forces for a tip wrench; see :func:`symkin.kinematics.statics.joint_forces`."""
         return statics.joint_forces(self, force, moment, frame, method, form)
 

@@ -52,7 +52,7 @@ MOVED = {
     "walk": ("kinematics.program_propagation",),
     "propagation": ("kinematics.velocities",),
     "acceleration": ("kinematics.accelerations",),
-    "jacobians": ("kinematics.jacobian", "kinematics.tasks"),
+    "jacobians": ("kinematics.jacobian", "kinematics.singular_chain", "kinematics.tasks"),
     "analytical": ("kinematics.analytical",),
     "hessian": ("kinematics.jacobian_derivatives",),
     "program_dot": ("kinematics.derivative_programs",),

@@ -14,12 +14,16 @@ the row and the problem.
 
 Angles are in radians: a DH angle constant (``alpha``, the constant part of
 ``theta``, or the value of a parameter used only in angles) larger than
-:data:`MAX_ANGLE` = 2π in magnitude is refused at load time -- ``alpha =
-90`` looks like degrees, and ``sin(90)`` kept exact would stall every
-simplification for minutes. A file in degrees says ``angles = "degrees"``:
+:data:`MAX_ANGLE` = 2π in magnitude (with
+:data:`~symkin.core.angles.ANGLE_TOL` of slack: ``6.2832``, a rounded 2π,
+is radians) is refused at load time -- ``alpha = 90`` looks like degrees,
+and ``sin(90)`` kept exact would stall every simplification for minutes.
+The rule is :mod:`symkin.core.angles`', the same at every Python entry
+point that takes an angle. A file in degrees says ``angles = "degrees"``:
 every number of ``alpha`` and ``theta`` (and the values of parameters used
 only there) is then converted exactly, ``90`` to ``pi/2``, ``12.34`` to
-``617*pi/9000``; such a file may not use ``pi`` in an angle. Joint
+``617*pi/9000`` (past 360 in magnitude is refused, as past 2π is in
+radians); such a file may not use ``pi`` in an angle. Joint
 coordinates, and parameters given no value, are the user's: they are never
 scaled.
 
@@ -45,6 +49,12 @@ TOML layout::
     a = "l_2"
     name = "Tool"
 
+    [tool]                             # optional: a fixed tool frame {Tool} after the last row
+    offset = ["1/10", 0, 0]            # its origin (the TCP) in the last frame, a length each
+    rpy = [0, 0, "pi/4"]               # optional: URDF roll-pitch-yaw Rz(y) Ry(p) Rx(r), in the file's
+                                       # `angles` unit; or rotation = [[...], [...], [...]] (3x3)
+    name = "Tool"                      # optional (default "Tool")
+
 Examples
 --------
 >>> from symkin import robots
@@ -65,26 +75,27 @@ import re
 import sympy as sp
 
 from ..chain import SerialChain
+from ..core.angles import MAX_ANGLE, angle_value
 from ..core.coordinates import Coordinate
 from ..errors import DHError
 from .grammar import (FUNCTIONS, MAX_DEPTH, MAX_EXPR_CHARS, MAX_FILE_BYTES, MAX_POWER, MAX_ROWS, RobotFileError, check_label, check_name, expr_text, parse_expr, show_text, tokenize)
 from .safe_text import load_toml, name_list, read_text, toml_string
 
-__all__ = ["RobotFileError", "parse_expr", "from_toml", "to_toml", "load", "from_urdf",
+__all__ = ["RobotFileError", "parse_expr", "from_toml", "to_toml", "load", "from_urdf", "tool_argument",
            "MAX_FILE_BYTES", "MAX_EXPR_CHARS", "MAX_DEPTH", "MAX_ANGLE"]
 
 # The grammar, its limits and RobotFileError live in symkin.io.grammar (shared with
 # symkin.io.mechanism_file); they are imported here so ``symkin.io.robot_file.parse_expr``,
 # ``RobotFileError``, ``FUNCTIONS``, ``MAX_POWER`` and the MAX_* limits keep working.
 
-_TOP_KEYS = {"name", "convention", "angles", "variables", "positive", "real", "values", "rows"}
+_TOP_KEYS = {"name", "convention", "angles", "variables", "positive", "real", "values", "rows", "tool"}
+_TOOL_KEYS = {"offset", "rpy", "rotation", "name"}
 _ROW_KEYS = {"alpha", "a", "d", "theta", "joint", "name"}
 _EXPR_KEYS = ("alpha", "a", "d", "theta")
 _ANGLE_KEYS = ("alpha", "theta")
 
-#: Largest magnitude of a DH angle constant in radians (``alpha``, a
-#: ``theta`` offset): anything larger is taken for degrees and refused.
-MAX_ANGLE = 2 * sp.pi
+# MAX_ANGLE (2*pi, the largest magnitude of a DH angle constant in radians, with ANGLE_TOL of slack for a
+# rounded 2*pi) and the rule itself live in symkin.core.angles, shared with every Python entry point.
 
 
 # ---------------------------------------------------------------------------
@@ -110,31 +121,22 @@ def _typo(where, i, key, text, name, variables, unused):
                           "(declare it in `values`, `positive` or `real` if it is a constant)")
 
 
-def _degrees_hint(const) -> str:
-    """``write pi/2 or set ...``: the radians of ``const`` read as degrees."""
+def _hint_text(radians) -> str:
+    """The file-grammar text of a suggested radian value (``pi/2``), or ``(90)*pi/180`` if it has none."""
     try:
-        text = expr_text(const * sp.pi / 180)
+        return expr_text(radians)
     except RobotFileError:
-        text = f"({expr_text(const)})*pi/180"
-    return f'write {text} or set `angles = "degrees"`'
+        return f"({expr_text(radians * 180 / sp.pi)})*pi/180"
 
 
 def _angle(value, text, where, angles):
-    """An angle entry (``alpha``, ``theta``) checked against :data:`MAX_ANGLE`, or converted from degrees."""
-    if value.free_symbols:
-        const, rest = value.as_independent(*value.free_symbols, as_Add=True)
-    else:
-        const, rest = value, sp.Integer(0)
-    shown = f"{where} = {show_text(text)}"
-    if angles == "degrees":
-        if value.has(sp.pi):
-            raise RobotFileError(f'{shown} uses pi, but the file says angles = "degrees"; write the angle in degrees')
-        return rest + const * sp.pi / 180
-    if const.is_number and bool(abs(const) > MAX_ANGLE):
-        if const.has(sp.pi):
-            raise RobotFileError(f"{shown} is larger than 2*pi in magnitude; take a multiple of 2*pi off it")
-        raise RobotFileError(f"{shown} looks like degrees (larger than 2*pi in magnitude); {_degrees_hint(const)}")
-    return value
+    """An angle entry (``alpha``, ``theta``) checked against :data:`MAX_ANGLE`, or converted from degrees.
+
+    The rule is :func:`symkin.core.angles.angle_value`'s, with this file's words for the fix.
+    """
+    return angle_value(value, where, angles, fix='set `angles = "degrees"`',
+                       declared='the file says angles = "degrees"', error=RobotFileError,
+                       shown=show_text(text), text=_hint_text)
 
 
 def from_toml(source, name: str | None = None) -> SerialChain:
@@ -252,6 +254,9 @@ def from_toml(source, name: str | None = None) -> SerialChain:
                     if typo:
                         raise typo
                     symbols[n] = sp.Symbol(n, real=True)
+    tool = data.get("tool")
+    if tool is not None:
+        tool = _tool_table(tool, symbols, used, where, angles)
     out_rows, frames = [], {}
     for i, r in enumerate(rows, start=1):
         row = {}
@@ -297,9 +302,65 @@ def from_toml(source, name: str | None = None) -> SerialChain:
                                      f"give them separate parameters if the length is meant)") from None
         params[symbols[k]] = value
     try:
-        return SerialChain.from_dh(out_rows, convention, name=title, parameters=params)
+        chain = SerialChain.from_dh(out_rows, convention, name=title, parameters=params)
     except DHError as exc:
         raise RobotFileError(f"{where}: {exc}") from None
+    return chain if tool is None else chain.with_tool(*tool)
+
+
+def _tool_table(tool, symbols, used, where, angles):
+    """``(rotation, offset, name)`` of the ``[tool]`` table, each key checked, or a RobotFileError naming it.
+
+    ``offset`` is three lengths; ``rpy`` three angles (URDF's ``Rz(y) Ry(p) Rx(r)``) under the file's
+    ``angles`` rule; ``rotation`` a 3x3 rotation, rows first; ``rpy`` and ``rotation`` exclude each other.
+    Names they use are parameters like those of the rows.
+    """
+    from ..errors import NotARotationError, ShapeError
+    from ..spatial.rotations import check_rotation, rot_x, rot_y, rot_z
+
+    if not isinstance(tool, dict):
+        raise RobotFileError(f"{where}: 'tool' must be a table [tool] with keys offset, rpy or rotation, name")
+    bad = sorted(set(tool) - _TOOL_KEYS)
+    if bad:
+        raise RobotFileError(f"{where}: tool: unknown key {show_text(bad[0])}; allowed keys are "
+                             f"{', '.join(sorted(_TOOL_KEYS))}")
+    if "rpy" in tool and "rotation" in tool:
+        raise RobotFileError(f"{where}: tool: give rpy or rotation, not both")
+
+    def entries(key, shape):
+        v = tool[key]
+        rows = v if shape == 9 else [v]
+        if not isinstance(v, list) or len(v) != 3 or (shape == 9 and not all(isinstance(r, list) and len(r) == 3
+                                                                                 for r in v)):
+            what = "a list of 3 rows of 3 entries" if shape == 9 else "a list of 3 entries [x, y, z]"
+            raise RobotFileError(f"{where}: tool.{key} must be {what}")
+        out = []
+        for r in rows:
+            for x in r:
+                for n in _names(x):
+                    used.add(n)
+                    if n not in symbols:
+                        check_name(n, f"{where}: tool.{key}")
+                        symbols[n] = sp.Symbol(n, real=True)
+                out.append((x, parse_expr(x, symbols, f"{where}: tool.{key}")))
+        return out
+
+    offset = [e for _, e in entries("offset", 3)] if "offset" in tool else None
+    rotation = None
+    if "rpy" in tool:
+        r, p, y = (_angle(e, x, f"{where}: tool.rpy", angles) for x, e in entries("rpy", 3))
+        rotation = rot_z(y) * rot_y(p) * rot_x(r)
+    elif "rotation" in tool:
+        M = sp.Matrix(3, 3, [e for _, e in entries("rotation", 9)])
+        try:
+            rotation = check_rotation(M, f"{where}: tool.rotation")
+        except (NotARotationError, ShapeError) as exc:
+            raise RobotFileError(str(exc)) from None
+    name = tool.get("name", "Tool")
+    if not isinstance(name, str) or not name:
+        raise RobotFileError(f"{where}: tool.name must be a non-empty string")
+    check_label(name, f"{where}: tool.name")
+    return rotation, offset, name
 
 
 def to_toml(chain: SerialChain) -> str:
@@ -363,6 +424,50 @@ def to_toml(chain: SerialChain) -> str:
             lines.append(f"name = {toml_string(link.name)}")
         lines.append("")
     return "\n".join(lines)
+
+
+def tool_argument(text: str, where: str = "--tool"):
+    """``(rotation, offset)`` of a tool given as text: ``"x y z"`` or ``"x y z roll pitch yaw"``.
+
+    Numbers or grammar expressions (``1/10``, ``pi/4``; no names), separated
+    by spaces or commas. The roll-pitch-yaw (URDF's ``Rz(y) Ry(p) Rx(r)``) is
+    in radians, checked like every angle (``90`` looks like degrees).
+    ``symkin derive --tool`` reads its argument with it.
+
+    Raises
+    ------
+    RobotFileError
+        Naming ``where`` and the entry: not 3 or 6 entries, a name, an angle past 2π.
+
+    Examples
+    --------
+    >>> R, p = tool_argument("0 0 0.1, 0 0 pi/2")
+    >>> list(p), R[0, 1]
+    ([0, 0, 1/10], -1)
+    >>> tool_argument("0 0 1 0 0 90")
+    Traceback (most recent call last):
+    ...
+    symkin.RobotFileError: --tool yaw = 90 looks like degrees (larger than 2*pi in magnitude); write pi/2 or give it in radians
+    """
+    from ..spatial.rotations import rot_x, rot_y, rot_z
+
+    parts = [t for t in re.split(r"[\s,]+", text.strip()) if t]
+    if len(parts) not in (3, 6):
+        raise RobotFileError(f"{where} takes 3 numbers (x y z, the tool point in the last frame) or 6 (x y z roll "
+                             f"pitch yaw), not {len(parts)}: {show_text(text)}")
+    values = []
+    for i, t in enumerate(parts, start=1):
+        try:
+            values.append(parse_expr(t, {}, f"{where} entry {i}"))
+        except RobotFileError as exc:
+            raise RobotFileError(f"{str(exc).split(' (declare')[0]}: {where} takes numbers (pi, + - * / allowed)"
+                                 ) from None
+    rotation = None
+    if len(values) == 6:
+        r, p, y = (angle_value(v, f"{where} {n}", fix="give it in radians", shown=t, error=RobotFileError)
+                   for v, n, t in zip(values[3:], ("roll", "pitch", "yaw"), parts[3:]))
+        rotation = rot_z(y) * rot_y(p) * rot_x(r)
+    return rotation, values[:3]
 
 
 # URDF: see symkin.io.urdf

@@ -11,7 +11,7 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "LinkAccelerations": ".accelerations", "link_accelerations": ".accelerations",
     "MAX_OPS": ".accelerations", "ROW_NAMES": ".tasks", "TASKS": ".tasks", "task_rows": ".tasks",
     "default_task": ".tasks", "task_determinant": ".tasks", "MAX_MINORS": ".tasks", "Jacobian": ".jacobian",
-    "jacobian": ".jacobian", "singularities": ".jacobian", "determinant": ".jacobian",
+    "jacobian": ".jacobian", "singularities": ".singular_chain", "determinant": ".singular_chain",
     "compact_jacobian": ".jacobian", "point_velocity": ".jacobian", "AnalyticalJacobian": ".analytical",
     "analytical_jacobian": ".analytical", "POSE_ROWS": ".analytical", "JacobianDot": ".jacobian_derivatives",
     "JacobianDotRates": ".jacobian_derivatives", "Hessian": ".jacobian_derivatives",

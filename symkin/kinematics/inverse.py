@@ -57,9 +57,11 @@ from .tasks import ROW_NAMES, default_task
 from .jacobian_derivatives import hessian
 from ..model.store import store_of
 from ..core.results import MatrixResult
+from ..core.angles import angle_value, check_unit
 from ..core.simplification import count_ops_cse, simplify_with
 from .statics import manipulability as _manipulability
 from .statics import manipulability_gradient as _manipulability_gradient
+from ..numeric.c_linalg import damped_least_squares as _damped_least_squares, prepare_dls as _prepare_dls
 from ..lazy import public
 
 __all__ = ["SingularConfigurationError", "InverseJacobian", "JointRates", "InverseVelocity", "inverse_jacobian",
@@ -100,17 +102,22 @@ class InverseJacobian(MatrixResult):
     def latex_label(self) -> str:
         from ..core.latex import quantity
 
-        return quantity("J", ref=self.chain.frame_label(self.frame) if self.frame else 0) + "^{-1}"
+        return quantity("J", ref=self.chain.frame_tex_label(self.frame) if self.frame else 0) + "^{-1}"
 
-    def at(self, values: Mapping) -> sp.ImmutableMatrix:
+    def at(self, values: Mapping, angles: str = "radians") -> sp.ImmutableMatrix:
         """The inverse at a configuration (parameters default to the chain's values).
+
+        ``angles`` is the unit of the revolute coordinates' values, as in
+        :func:`joint_rates` (a value past 2π in radians is refused as degrees).
 
         Raises
         ------
         SingularConfigurationError
             If a singular condition holds there, naming it.
+        InputError
+            For a revolute coordinate's value that looks like degrees.
         """
-        vals = _values(self.chain, values)
+        vals = _values(self.chain, values, angles, "InverseJacobian.at: values")
         _check_regular(self.singular, vals)
         return self.matrix.xreplace({k: sp.sympify(v) for k, v in vals.items()})
 
@@ -131,7 +138,8 @@ class JointRates(MatrixResult):
         return r"\dot{q}"
 
 
-def _values(chain, values):
+def _values(chain, values, angles="radians", where="joint_rates: at"):
+    """``{symbol: value}`` of a configuration: names resolved, revolute values checked or converted from degrees."""
     if not isinstance(values, Mapping):
         raise InputTypeError("values must be a mapping {coordinate or name: number}")
     by_name = {str(s): s for s in tuple(chain.coordinates) + tuple(chain.parameters)}
@@ -144,6 +152,11 @@ def _values(chain, values):
     missing = [q for q in chain.coordinates if q not in out]
     if missing:
         raise InputError(f"no value for {', '.join(map(str, missing))}")
+    check_unit(angles)
+    turning = {s.joint.variable for s in chain.steps if getattr(s.joint, "rotates", False)} - {None}
+    for q in chain.coordinates:  # a joint angle past 2*pi is refused as degrees, even for a continuous joint
+        if q in turning:
+            out[q] = angle_value(out[q], f"{where}[{str(q)!r}]", angles)
     return out
 
 
@@ -209,6 +222,7 @@ def inverse_jacobian(chain, frame: int | None = None, task=None) -> InverseJacob
     >>> print(Jinv.singular.conditions[-1])
     sin(theta_5) = 0  (theta_5 = 0, pi)
     """
+    frame = frame if frame is None else chain.check_index(frame)   # an index or a link name: one store key
     key = ("inverse", frame, task if task is None or isinstance(task, str) else tuple(task))
     return store_of(chain).get(key, lambda: _inverse(chain, frame, task), keep_errors=(ValueError,))
 
@@ -247,7 +261,8 @@ def _inverse(chain, frame, task) -> InverseJacobian:
                                    singular=Jc.singularities(task=names), chain=chain)
 
 
-def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping | None = None, inverse=None):
+def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping | None = None, inverse=None,
+                angles: str = "radians"):
     r"""``q̇ = J^{-1} V`` for a desired twist ``V`` (symbols or numbers).
 
     Parameters
@@ -268,6 +283,14 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
     inverse : callable, optional
         ``inverse(chain, frame, task)`` instead of :func:`inverse_jacobian`
         (the closed-form inverse, or a ``ValueError`` where there is none).
+    angles : {"radians", "degrees"}
+        The unit of the revolute coordinates' values in ``at`` (prismatic
+        ones and parameters are lengths, never scaled). In radians a value
+        past 2π in magnitude is refused as degrees (6.2832, a rounded 2π,
+        is radians; the rule of :mod:`symkin.core.angles`) -- a continuous
+        joint turned further is given reduced by whole turns, which leaves
+        every rate unchanged. In degrees each value is converted exactly
+        (``30`` to ``pi/6``).
 
     Returns
     -------
@@ -279,6 +302,8 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
         If ``twist`` does not have one value per task row.
     SingularConfigurationError
         At a configuration where a singular condition holds (named).
+    InputError
+        For a revolute coordinate's value that looks like degrees (past 2π).
 
     Examples
     --------
@@ -290,6 +315,12 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
     Traceback (most recent call last):
     ...
     symkin.SingularConfigurationError: the configuration is singular: sin(theta_2) = 0  (theta_2 = 0, pi) holds there, so J has no inverse; use InverseVelocity.dls (damped least squares) near it
+    >>> arm.joint_rates([0, 1], at={"theta_1": 30, "theta_2": 60})
+    Traceback (most recent call last):
+    ...
+    symkin.InputError: joint_rates: at['theta_1'] = 30 looks like degrees (larger than 2*pi in magnitude); write pi/6 or pass angles="degrees"
+    >>> arm.joint_rates([0, 1], at={"theta_1": 30, "theta_2": 60}, angles="degrees").round(6).tolist()
+    [1.154701, -1.732051]
     """
     try:
         inv = (inverse_jacobian if inverse is None else inverse)(chain, frame, task)
@@ -305,12 +336,12 @@ def joint_rates(chain, twist, frame: int | None = None, task=None, at: Mapping |
             q = simplify_with(chain.simplifier, inv.matrix * V, None)
             return JointRates.make(q, coordinates=chain.coordinates, frame=inv.frame, singular=inv.singular,
                                       chain=chain, twist=sp.ImmutableMatrix(V))
-        return np.array(inv.at(at) * V, dtype=float).reshape(-1)
+        return np.array(inv.at(_values(chain, at, angles)) * V, dtype=float).reshape(-1)
     # no closed form (not square, or not compact): a least-squares solve at the configuration, with the
     # Jacobian (its program form for a long chain) evaluated there by substitution: for one configuration
     # 10-40 times faster than compiling it (Panda 12 ms against 240 ms, a 9-axis program 2 ms against 90 ms)
     J = jacobian(chain, frame=0 if frame is None else frame, task=task, form="auto")
-    vals = {k: sp.sympify(v) for k, v in _values(chain, at).items()}
+    vals = {k: sp.sympify(v) for k, v in _values(chain, at, angles).items()}
     M = sp.ImmutableMatrix(J.subs(vals) if J.form == "program" else J.matrix.xreplace(vals))
     if M.free_symbols:
         raise InputError(f"no value for {', '.join(sorted(map(str, M.free_symbols)))} (give it in at=)")
@@ -349,6 +380,20 @@ class InverseVelocity:
         ``"c-or-numpy"``).
     params : mapping, optional
         Parameter values (default the chain's).
+
+    Notes
+    -----
+    Compiling. With the C backend, making the object compiles its
+    Jacobian the first time on a machine: about a second for a planar arm,
+    seconds for a six-axis closed form (≈ 28 s was measured cold on a
+    loaded machine); afterwards it loads from the verified on-disk cache
+    in milliseconds (:mod:`symkin.numeric.c_build`, which logs
+    ``compiling …`` and the time taken on the ``symkin.numeric.c_build``
+    logger at INFO level: ``logging.basicConfig(level=logging.INFO)``
+    shows them).
+    :meth:`prepare` compiles the rest ahead (the :meth:`dls` solver and,
+    if asked, the Hessian), so that a control loop's first call is as
+    fast as its others.
 
     Attributes
     ----------
@@ -420,20 +465,60 @@ class InverseVelocity:
     def dls(self, q, twist, damping: float = DAMPING):
         r"""Damped least squares ``q̇ = J^T (J J^T + λ^2 I)^{-1} V`` (:data:`DAMPING` by default).
 
+        With the C backend the whole solve runs compiled
+        (:func:`symkin.numeric.c_linalg.damped_least_squares`: the Jacobian, then
+        ``J J^T + λ^2 I``, its Cholesky factors and ``J^T y`` in one loop),
+        a few microseconds a configuration, less than the same formula
+        written by hand with numpy; the solver is compiled on the first
+        call (about a second, once per machine) unless :meth:`prepare` ran.
+
         Raises
         ------
         ValueError
             For ``damping ≤ 0`` (0 is :meth:`joint_rates`).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from symkin import robots
+        >>> iv = robots.planar_2r(numeric=True).inverse_velocity(task=["v_x", "v_y"], backend="numpy")
+        >>> q = np.array([0.3, 1.1])
+        >>> J = iv.jacobian(q)
+        >>> bool(np.allclose(iv.dls(q, [0.1, 0.2], damping=1e-6), np.linalg.solve(J, [0.1, 0.2])))
+        True
         """
-        if not (isinstance(damping, numbers.Real) and not isinstance(damping, bool) and np.isfinite(damping)
+        if not (damping.__class__ is float and 0.0 < damping < np.inf) and not (
+                isinstance(damping, numbers.Real) and not isinstance(damping, bool) and np.isfinite(damping)
                 and damping > 0):
             raise InputError(f"damping must be a number > 0, got {damping!r} (0 is joint_rates, the pseudo-inverse)")
         q = self._q(q)
         V = self._v(twist, q)
-        J = self.jacobian(q)
-        A = J @ np.swapaxes(J, -1, -2) + damping**2 * np.eye(self.rows)
-        y = np.linalg.solve(A, V[..., None])[..., 0]
-        return np.einsum("...ji,...j->...i", J, y)
+        return _damped_least_squares(self._J(q), V, damping, "c-or-numpy" if self._J.backend == "c" else "numpy")
+
+    def prepare(self, hessian: bool = False) -> "InverseVelocity":
+        """Compile ahead what the first calls would otherwise compile; returns ``self``.
+
+        The Jacobian is compiled when the object is made; this builds the
+        damped-least-squares solver of :meth:`dls` (C backend) and, with
+        ``hessian=True``, the Hessian of :meth:`manipulability_gradient`, so
+        that no later call pays a compile (a warm-up for a control loop).
+        Each is compiled once per machine and loaded from the verified
+        on-disk cache afterwards (milliseconds).
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> iv = robots.planar_2r(numeric=True).inverse_velocity(backend="numpy").prepare(hessian=True)
+        >>> iv.manipulability_gradient([0.3, 1.1]).shape
+        (2,)
+        """
+        if self._J.backend == "c":
+            _prepare_dls()
+        if hessian and self._H is None:
+            from .jacobian_derivatives import hessian as kinematic_hessian  # the argument shadows the function
+
+            self._H = kinematic_hessian(self.chain, **self._args).lambdify(backend=self.backend, params=self._params)
+        return self
 
     def null_projector(self, q):
         """``I - J^+ J`` (``(..., n, n)``): rates it maps leave the twist zero (self-motion)."""

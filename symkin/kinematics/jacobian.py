@@ -57,22 +57,22 @@ from functools import partial
 
 import sympy as sp
 
-from ..errors import DependentRowsError, InputError, InputTypeError, SizeLimitError
+from ..errors import InputError, SizeLimitError
 from ..core.coordinates import rate_coefficients
 from ..core.results import FrameVector, MatrixResult
 from ..spatial.rotations import as_vector3
 from ..core.simplification import CHAIN, matmul, simplify_with
 from ..core.determinants import generic_rank
-from ..core.singular_sets import SingularSet, size_refusal, split_factors
-from ..model.chain_model import ChainModel
 from .tasks import (MAX_MINORS, ROW_NAMES, default_task, describe_determinant, describe_rows,
                     gram_redundant, row_indices, samples, task_determinant, task_rows)
+from . import tool_tail
+from .singular_matrix import dependent_note, jacobian_singularities
 from ..model.form import resolve_form
 from ..model.store import result_key, store_of
 from .velocities import link_velocities
 from ..lazy import public
 
-__all__ = ["Jacobian", "jacobian", "singularities", "determinant", "compact_jacobian", "point_velocity"]
+__all__ = ["Jacobian", "jacobian", "compact_jacobian", "point_velocity"]
 
 
 class Jacobian(MatrixResult):
@@ -165,7 +165,10 @@ class Jacobian(MatrixResult):
         For all six rows of the last frame's Jacobian, the determinant and
         every maximal minor are the same in every frame and at every point
         of that frame (both change J by a factor of determinant one), so
-        they are computed on the chain's most compact Jacobian. Rows that
+        they are computed on the chain's most compact Jacobian; for a chain
+        ending in a fixed tail of tool frames, on that of the last moving
+        frame's origin (the tail is a rigid twist transformation of
+        determinant one, and the wrist's Jacobian is the cheaper). Rows that
         are dependent everywhere (:meth:`_generic_rank`) give zero at once,
         and the description says so.
         """
@@ -176,18 +179,19 @@ class Jacobian(MatrixResult):
             if gram and A.rows < A.cols:  # Σ minors², from the cached minors
                 minors, how = self._cached_determinant(A, names, False)
                 cache[key] = (gram_redundant(minors), f"Gram det(J Jᵀ) = Σ minors² of the {rows} (redundant)"
-                              + _dependent_note(self, A, names))
+                              + dependent_note(self, A, names))
                 return cache[key]
             ch = self.chain
             if names == ROW_NAMES and ch is not None and self.link == ch.n_frames and A.shape == self.shape:
-                C = compact_jacobian(ch)
+                m = tool_tail.moving_end(ch)   # a fixed tail changes neither the determinant nor the minors
+                C = compact_jacobian(ch, None if m in (0, ch.n_frames) else m)
                 if C is not self:  # the chain caches C, so its determinants are shared
                     cache[key] = C._cached_determinant(C.matrix, names, gram)
                     return cache[key]
             if self._generic_rank(A, names) < min(A.shape) and (A.rows >= A.cols
                                                                  or math.comb(A.cols, A.rows) <= MAX_MINORS):
                 d = sp.S.Zero if A.rows >= A.cols else (sp.S.Zero,) * math.comb(A.cols, A.rows)
-                cache[key] = (d, describe_determinant(A, rows) + _dependent_note(self, A, names))
+                cache[key] = (d, describe_determinant(A, rows) + dependent_note(self, A, names))
             else:
                 cache[key] = task_determinant(A, names, gram, rows=rows)
         return cache[key]
@@ -263,9 +267,9 @@ class Jacobian(MatrixResult):
         d, _ = self._cached_determinant(A, names, gram=True)
         return d
 
-    def singularities(self, task=None, rows=None, gram: bool = False) -> SingularSet:
+    def singularities(self, task=None, rows=None, gram: bool = False):
         """Singular set of the task rows, see :func:`singularities`."""
-        return singularities(self, task=task, rows=rows, gram=gram)
+        return jacobian_singularities(self, task=task, rows=rows, gram=gram)
 
     def lambdify_args(self):
         return (self.coordinates,)
@@ -295,7 +299,11 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
     r"""Geometric Jacobian ``[V; ω] = J q̇`` of a point fixed in a link.
 
     Derived once per chain and arguments (the chain's store keeps it) for
-    the chain's own simplifier.
+    the chain's own simplifier. A link or frame in the chain's fixed tail
+    of tool frames (constant steps after the last moving joint: a flange,
+    a hand, a TCP) costs what the last moving frame does: its point is
+    carried into that frame and a tail frame's constant rotation applied
+    to the simplified rows (:mod:`symkin.kinematics.tool_tail`).
 
     Parameters
     ----------
@@ -373,15 +381,30 @@ def jacobian(chain, frame: int = 0, point=None, link: int | None = None, simplif
 
 
 def _closed(chain, frame, point, link, simplify, task) -> Jacobian:
-    """The closed-form Jacobian: the rates' coefficients in the propagated velocities (uncached)."""
+    """The closed-form Jacobian: the rates' coefficients in the propagated velocities (uncached).
+
+    A link or a frame of description in the chain's fixed tail of tool
+    frames is reduced to the last moving frame first
+    (:func:`symkin.kinematics.tool_tail.reduced`): the closed form costs
+    what that frame's costs, and a tail frame's constant rotation is applied
+    to the simplified rows.
+    """
     N = chain.n_frames if link is None else chain.check_index(link, "link")
     j = chain.check_index(frame)
     p = sp.ImmutableMatrix.zeros(3, 1) if point is None else as_vector3(point, "point")
     names = ROW_NAMES if task is None else task_rows(task)
     simp = partial(simplify_with, chain.simplifier if simplify == CHAIN else simplify)
-    M = _raw(chain, j, N, p if point is not None else None, names if task is not None else None)
+    base, j_m, N_m, p_m, R = tool_tail.reduced(chain, j, N, None if point is None else p)
     try:
-        M = sp.ImmutableMatrix(simp(sp.ImmutableMatrix(M)))
+        if R is None:
+            M = sp.ImmutableMatrix(simp(sp.ImmutableMatrix(_raw(base, j_m, N_m, p_m, names if task is not None
+                                                                else None))))
+        else:   # described in a tail frame: the rows in {m}, simplified, then the constant rotation
+            inner = (jacobian(chain, j_m, point, link) if simplify == CHAIN
+                     else _closed(chain, j_m, point, link, simplify, None))
+            Jv, Jw = inner.matrix[:3, :], inner.matrix[3:, :]
+            M = sp.Matrix.vstack(simp(sp.ImmutableMatrix(matmul(R, Jv))), simp(sp.ImmutableMatrix(matmul(R, Jw))))
+            M = sp.ImmutableMatrix(M.extract([ROW_NAMES.index(r) for r in names], list(range(M.cols))))
     except SizeLimitError as exc:
         raise SizeLimitError(f"{chain.name}: the closed-form Jacobian in frame {{{j}}}: {exc}") from None
     default, _ = default_task(M, names)
@@ -390,14 +413,20 @@ def _closed(chain, frame, point, link, simplify, task) -> Jacobian:
 
 
 def _raw(chain, j, N, p, names) -> sp.Matrix:
-    """The Jacobian's rows before simplification: rate coefficients of link N's velocities, seen from {j}."""
+    """The Jacobian's rows before simplification: rate coefficients of link N's velocities, seen from {j}.
+
+    A tail link or frame is reduced to the last moving frame as in :func:`_closed` (raw rows throughout).
+    """
+    chain, j, N, p, R = tool_tail.reduced(chain, j, N, p)
     vel = link_velocities(chain)[N]
     rates = chain.rates
     v = vel.v + vel.omega.cross(p) if p is not None else vel.v
     Jv = rate_coefficients(v, rates)
     Jw = rate_coefficients(vel.omega, rates)
     if j != N:
-        R = chain.rotation(N, j)
+        R_jN = chain.rotation(N, j)
+        Jv, Jw = matmul(R_jN, Jv), matmul(R_jN, Jw)
+    if R is not None:
         Jv, Jw = matmul(R, Jv), matmul(R, Jw)
     M = sp.Matrix.vstack(Jv, Jw)
     if names is not None:
@@ -405,166 +434,20 @@ def _raw(chain, j, N, p, names) -> sp.Matrix:
     return M
 
 
-def _dependent_note(J, A, names) -> str:
-    """``": identically zero: ..."`` when the rows ``A`` of ``J`` are dependent everywhere, else ``""``."""
-    if J._generic_rank(A, names) >= min(A.shape):
-        return ""
-    return ": identically zero, " + _dependent_advice(J)
-
-
-def _dependent_advice(J) -> str:
-    rows, of_full = J._working_task()
-    if not rows:
-        return "the rows are dependent everywhere (J is zero): no task has a singular set"
-    where = " of all six rows" if of_full else ""
-    return f"these rows are dependent everywhere; choose task={rows!r}{where}, whose rows are independent"
-
-
-def determinant(J, task=None, rows=None, gram: bool = False):
-    """``(det, description)``: the factored determinant of the task rows and what was taken.
-
-    For a redundant task without ``gram``, ``det`` is the tuple of factored
-    maximal minors.
-
-    Examples
-    --------
-    >>> from symkin import robots
-    >>> from symkin.kinematics.jacobian import determinant
-    >>> determinant(robots.planar_3r().jacobian())
-    (l_1*l_2*sin(theta_2), 'det J of the planar rows (v_x, v_y, omega_z)')
-    """
-    J = _as_jacobian(J)
-    return J.determinant(task=task, rows=rows, gram=gram)
-
-
-def _as_jacobian(J) -> Jacobian:
-    if isinstance(J, Jacobian):
-        return J
-    if isinstance(J, ChainModel):
-        return compact_jacobian(J)
-    try:
-        M = sp.ImmutableMatrix(J)
-    except (TypeError, ValueError, sp.SympifyError):
-        raise InputTypeError(f"expected a Jacobian, a chain or a matrix, not {type(J).__name__}") from None
-    names = ROW_NAMES if M.rows == 6 else tuple(f"row_{i}" for i in range(M.rows))
-    coords = tuple(sorted(M.free_symbols, key=sp.default_sort_key))
-    return Jacobian.make(M, coordinates=coords, frame=None, link=None, point=sp.ImmutableMatrix.zeros(3, 1),
-                            chain=None, row_names=names, task=default_task(M, names)[0])
-
-
-def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
-    """Where the task rows of a Jacobian lose rank, as simple conditions.
-
-    Square task rows: ``det`` fully factored, one condition per factor that
-    can vanish. Deficient (fewer joints than rows): the Gram determinant
-    ``det(JᵀJ)``. Redundant (more joints than rows): the maximal minors;
-    a factor common to all of them is a condition, and the families on
-    which they all vanish together are derived in closed form
-    (:func:`symkin.kinematics.redundant_families.redundant_families`); with ``gram=True`` also
-    the Gram determinant ``Σ minors²``. Factors that can never vanish
-    (``1 + l²s²``, positive lengths) are dropped and listed in ``dropped``.
-
-    Parameters
-    ----------
-    J : Jacobian, SerialChain or Matrix
-        A chain is analysed through its most compact Jacobian (frame and
-        point chosen to make J block-triangular where possible).
-    task : str or sequence of str, optional
-        ``"full"``, ``"position"``, ``"orientation"``, ``"planar"`` or row
-        names; default :func:`default_task`.
-    rows : sequence of int, optional
-        Row indices instead of ``task``.
-    gram : bool
-        For a redundant task, also form the Gram determinant.
-
-    Returns
-    -------
-    SingularSet
-        The conditions (and families), with ``task``, ``determinant``,
-        ``dropped`` and ``description``.
-
-    Examples
-    --------
-    >>> from symkin import robots, singularities
-    >>> s = singularities(robots.puma560())
-    >>> s.task
-    ('v_x', 'v_y', 'v_z', 'omega_x', 'omega_y', 'omega_z')
-    >>> [str(c) for c in s]  # doctest: +NORMALIZE_WHITESPACE
-    ['a_3*sin(theta_3) + d_4*cos(theta_3) = 0',
-     'a_2*cos(theta_2) + a_3*cos(theta_2 + theta_3) - d_4*sin(theta_2 + theta_3) = 0',
-     'sin(theta_5) = 0  (theta_5 = 0, pi)']
-    """
-    _refuse_too_many_minors(J, task, rows)
-    name = f"{J.name}: " if isinstance(J, ChainModel) else ""
-    try:
-        J = _as_jacobian(J)
-    except SizeLimitError as exc:
-        raise size_refusal(exc, name) from None
-    A, names = J._task_matrix(task, rows)
-    coords = J.coordinates
-    r = J._generic_rank(A, names)
-    if r < min(A.shape):
-        raise DependentRowsError(f"{describe_determinant(A, J._rows_text(names))}: {_dependent_advice(J)} "
-                                 f"(rank {r} < {min(A.shape)} in every configuration, so the determinant is "
-                                 "identically zero and names no singular set)")
-    try:
-        d, how = J._cached_determinant(A, names, False)
-    except SizeLimitError as exc:
-        raise size_refusal(exc, name, f"the determinant of {A.rows}x{A.cols} task rows") from None
-    if not isinstance(d, tuple):
-        conds, dropped = split_factors(d, coords, factored=True)
-        method = "det" if A.rows == A.cols else "gram"
-        return SingularSet(conds, task=names, method=method, determinant=d, dropped=dropped, description=how,
-                           frame=J.frame)
-    from .redundant_families import redundant_families
-
-    # a minor that is identically zero vanishes everywhere: rank is lost where the others vanish together
-    found = [split_factors(m, coords, factored=True) for m in d if m != 0]
-    sets = [{s.factor: s for s in c} for c, _ in found]
-    common = set(sets[0]).intersection(*sets[1:]) if sets else set()
-    conds = tuple(sorted((sets[0][f] for f in common), key=lambda s: sp.default_sort_key(s.factor)))
-    factors = {s.factor for c, _ in found for s in c}
-    angles = None
-    if J.chain is not None:   # a coordinate is an angle unless it drives a joint that slides
-        angles = {q for q in coords if not J.chain.steps[J.chain.joint_frame(q) - 1].joint.translates}
-    params = None if J.chain is None else J.chain.parameters
-    fams = redundant_families(A, coords, params, factors, angles=angles)
-    fams = tuple(f for f in fams if not any(c.factor in common for c in f.conditions))
-    det = gram_redundant(d) if gram else d
-    return SingularSet(conds + fams, task=names, method="minors", determinant=det, exact=False,
-                       description=how, minors=d, frame=J.frame)
-
-
 #: Largest raw (unsimplified) Jacobian, in operations over its entries, that :func:`compact_jacobian` tries
 #: in a middle frame: the catalogue's have at most 4,400 there; a URDF arm with six decimal-angle joints
 #: 15,000 (30 s to simplify, and too large for a determinant anyway); the last frame is the fallback.
 COMPACT_RAW_OPS = 10_000
 
-def _refuse_too_many_minors(chain, task, rows) -> None:
-    """Before any closed form of a long chain: refuse a default task that needs more than MAX_MINORS minors.
-
-    The rows that are not identically zero come from the program form (built in a fraction of a second), so
-    a 20-joint planar snake is refused at once instead of after its closed-form Jacobian.
-    """
-    if not isinstance(chain, ChainModel) or task is not None or rows is not None or chain.dof <= 6:
-        return
-    P = jacobian(chain, form="program")
-    nonzero = sum(1 for r in range(6) if any(e != 0 for e in P.outputs[r, :]))
-    if nonzero < chain.dof and math.comb(chain.dof, nonzero) > MAX_MINORS:
-        raise InputError(f"{chain.name}: the singular set of {nonzero} task rows of a {chain.dof}-joint chain "
-                         f"needs all {math.comb(chain.dof, nonzero)} maximal {nonzero}x{nonzero} minors (more than "
-                         f"MAX_MINORS={MAX_MINORS}); choose the rows (task=...) or check configurations "
-                         "numerically (the rank of J.lambdify()(q))")
-
-
-def compact_jacobian(chain) -> Jacobian:
+def compact_jacobian(chain, link: int | None = None) -> Jacobian:
     """The Jacobian in the frame and at the point where it is most compact.
 
     Tries the frames around the middle of the chain (where the Jacobian is
-    cheapest: half the joints are seen from either side), with the last
-    frame's origin as the point, and returns the one with the fewest
-    operations -- for the PUMA 560 frame 3, where the wrist-centre Jacobian
-    is block-triangular. All frames give the same determinant.
+    cheapest: half the joints are seen from either side), with the origin
+    of ``link`` (default the last frame) as the point, and returns the one
+    with the fewest operations -- for the PUMA 560 frame 3, where the
+    wrist-centre Jacobian is block-triangular. All frames give the same
+    determinant.
 
     Examples
     --------
@@ -574,7 +457,7 @@ def compact_jacobian(chain) -> Jacobian:
     >>> J.frame, J.matrix[:3, 3:].is_zero_matrix
     (3, True)
     """
-    N = chain.n_frames
+    N = chain.n_frames if link is None else chain.check_index(link, "link")
     middle = chain.dof // 2
     candidates = sorted({min(max(j, 0), N) for j in (middle - 1, middle, middle + 1)})
     best, stopped = None, None
@@ -586,7 +469,7 @@ def compact_jacobian(chain) -> Jacobian:
             if raw > COMPACT_RAW_OPS:
                 continue
         try:
-            J = jacobian(chain, frame=j)
+            J = jacobian(chain, frame=j, link=link)
         except SizeLimitError as exc:  # too large seen from there: another frame may do
             stopped = exc
             continue
@@ -613,4 +496,4 @@ def point_velocity(chain, link: int, point=None, frame: int = 0) -> FrameVector:
     return FrameVector.make(simplify_with(chain.simplifier, sp.ImmutableMatrix(tw)), quantity="twist", frame=J.link,
                                described_in=J.frame, chain=chain, point=J.point)
 
-public(Jacobian, jacobian, singularities)  # symkin.Jacobian …: reprs and pickles name no internal module
+public(Jacobian, jacobian)  # symkin.Jacobian …: reprs and pickles name no internal module

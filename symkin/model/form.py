@@ -16,7 +16,7 @@ import sympy as sp
 
 from ..errors import InputError
 
-__all__ = ["prefers_program", "resolve_form", "FORMS", "PROGRAM_DOF", "TILT_JOINTS", "constant_trig"]
+__all__ = ["prefers_program", "auto_form", "form_line", "resolve_form", "FORMS", "PROGRAM_DOF", "TILT_JOINTS", "constant_trig"]
 
 
 #: ``form="auto"`` takes the program form from this many joints on (closed forms below).
@@ -58,6 +58,17 @@ def prefers_program(chain) -> bool:
     iiwa, Gen3 with a π/4 tilt; Baxter's left arm 47), 6 and one 3.5-7
     (PUMA, UR5, Stanford), 6 and two 10-25, 3-4 and two 1 or less.
 
+    Constant steps after the last moving joint are not counted: a fixed
+    tail of tool frames is applied to the last moving frame's Jacobian as
+    a twist transformation (:mod:`symkin.kinematics.tool_tail`), so it
+    adds nothing. Measured on the published URDFs of example-robot-data
+    (``benchmarks/bench_urdf_tips.py``, CPU s of ``{}^0J`` with ``auto``,
+    on a loaded two-core machine): Panda to ``panda_hand`` 2.2 and to
+    ``panda_hand_tcp`` 2.4-2.7 closed (55 and 92 s before the tail was
+    reduced), xArm7 2.3, UR5 ``tool0`` 0.7, Baxter's 4 joints and one
+    tilt 2.1-2.9, 5 and one 6.9-8.8 (closed); its 7-joint arms and the
+    Panda's 8-joint fingers (one tilt each) take the program, 0.3-0.5.
+
     Examples
     --------
     >>> from symkin import robots
@@ -77,8 +88,39 @@ def prefers_program(chain) -> bool:
     >>> prefers_program(SerialChain.from_dh(rows))
     True
     """
-    if chain.dof + TILT_JOINTS * tilts(chain) >= PROGRAM_DOF:
-        return True
+    return auto_form(chain)[0] == "program"
+
+
+def auto_form(chain) -> tuple[str, str]:
+    """``(form, why)``: what :func:`prefers_program` decides and the reason in words, before anything is derived.
+
+    The reason names what the estimate counted, as the ``symkin`` command's
+    progress line prints it (``"7 joints, 1 tilted constant rotation"``,
+    ``"decimal angles before the last joint"``). Constant steps after the
+    last moving joint (a flange, a hand, a TCP) are not counted: the
+    Jacobian of that fixed tail is the last moving frame's moved rigidly
+    (:mod:`symkin.kinematics.tool_tail`).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> auto_form(robots.puma560())
+    ('closed', '6 joints, no tilted constant rotation')
+    >>> import sympy as sp
+    >>> from symkin import SerialChain, coordinates
+    >>> q = coordinates("q_1:8")
+    >>> rows = [{"theta": q[0]}] + [{"alpha": sp.pi / 2, "a": 1, "theta": qi} for qi in q[1:]]
+    >>> rows[3]["alpha"] = sp.pi / 4
+    >>> auto_form(SerialChain.from_dh(rows))
+    ('program', '7 joints, 1 tilted constant rotation')
+    >>> auto_form(SerialChain.from_dh(rows).with_tool(sp.Matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]) / 1))
+    ('program', '7 joints, 1 tilted constant rotation')
+    """
+    n, t = chain.dof, tilts(chain)
+    counted = f"{n} joint{'s' if n != 1 else ''}, " + (f"{t} tilted constant rotation{'s' if t != 1 else ''}"
+                                                         if t else "no tilted constant rotation")
+    if n + TILT_JOINTS * t >= PROGRAM_DOF:
+        return "program", counted
     moving = [i for i, l in enumerate(chain.steps) if l.joint.moves is not None]
     for link in chain.steps[:moving[-1] + 1] if moving else ():  # a tool frame's tilt at the end is harmless
         parts = list(link.pre[:3, :3]) + list(link.post[:3, :3])
@@ -87,8 +129,25 @@ def prefers_program(chain) -> bool:
             parts += [sp.cos(angle), sp.sin(angle)]
         if any(constant_trig(e) or any(f not in (0, 1, -1) for f in sp.sympify(e).atoms(sp.Float))
                for e in parts):
-            return True
-    return False
+            return "program", f"{n} joints, decimal angles before the last joint"
+    return "closed", counted
+
+
+def form_line(chain, what: str, form: str = "auto") -> str:
+    """The ``symkin`` command's progress line: which form a derivation takes and why (:func:`auto_form`).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> form_line(robots.puma560(), "jacobian")
+    'puma560: jacobian in closed form (6 joints, no tilted constant rotation)'
+    >>> form_line(robots.puma560(), "jacobian", "program")
+    'puma560: jacobian as a program (--form program)'
+    """
+    if what == "singularities":
+        return f"{chain.name}: singularities from closed forms (a determinant needs the closed-form Jacobian)"
+    taken, why = auto_form(chain) if form == "auto" else (form, f"--form {form}")
+    return f"{chain.name}: {what} {'as a program' if taken == 'program' else 'in closed form'} ({why})"
 
 
 #: The values ``form=`` takes wherever a result can be a closed form or a program.

@@ -158,8 +158,8 @@ def _bare(chain):
 def test_algorithms_take_the_model_never_the_facade():
     """Every derivation runs on a bare ChainModel (it has none of SerialChain's methods) and gives what the
     façade gives: no algorithm calls a façade method."""
-    from symkin.kinematics import (accelerations, analytical, inverse, jacobian, jacobian_derivatives, statics,
-                                   velocities)
+    from symkin.kinematics import (accelerations, analytical, inverse, jacobian, jacobian_derivatives, singular_chain,
+                                   statics, velocities)
 
     arm = robots.planar_3r()
     bare = _bare(arm)
@@ -167,7 +167,7 @@ def test_algorithms_take_the_model_never_the_facade():
     f = sp.symbols("f_1:4", real=True)
     pairs = [
         (jacobian.jacobian(bare), arm.jacobian()),
-        (jacobian.singularities(bare).conditions, arm.singularities().conditions),
+        (singular_chain.singularities(bare).conditions, arm.singularities().conditions),
         (jacobian_derivatives.hessian(bare).array, arm.hessian().array),
         (jacobian_derivatives.jacobian_dot_rates(bare), arm.jacobian_dot_rates()),
         (inverse.inverse_jacobian(bare), arm.inverse_jacobian()),

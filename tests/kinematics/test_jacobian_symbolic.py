@@ -5,7 +5,8 @@ import sympy as sp
 from sympy import cos, sin
 
 from symkin import FrameIndexError, ShapeError, UnknownSequenceError, coordinates, dot, robots, time_derivative
-from symkin.kinematics.jacobian import compact_jacobian, determinant
+from symkin.kinematics.jacobian import compact_jacobian
+from symkin.kinematics.singular_chain import determinant
 from symkin.core.simplification import trig_equal
 
 pytestmark = pytest.mark.symbolic
