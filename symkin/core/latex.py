@@ -40,6 +40,7 @@ from sympy.printing.conventions import split_super_sub
 from sympy.printing.latex import LatexPrinter, accepted_latex_functions, translate
 
 from .coordinates import Coordinate
+from .latex_layout import plain_parentheses, positive_first
 from ..errors import InputError, InputTypeError
 from ..lazy import public
 
@@ -258,30 +259,37 @@ def compact_index(arg) -> str | None:
     A coordinate with a subscript gives the subscript (``theta_2`` → ``2``);
     a sum of such coordinates the joined subscripts (``23``, or ``1,10`` when
     one is longer than a character); a coordinate without a subscript its
-    name (``\alpha``). Anything else (differences, multiples) has none.
+    name (``\alpha``); a difference the added subscripts, then each
+    subtracted one after a minus (``theta_3 - theta_5`` → ``3-5``, printed
+    ``c_{3-5} = \cos(\theta_{3} - \theta_{5})``). Anything else (multiples,
+    only subtracted terms, Greek names in a sum) has none.
 
     Examples
     --------
     >>> import symkin
     >>> from symkin.core.latex import compact_index
     >>> t = symkin.coordinates("theta_1:4")
-    >>> compact_index(t[0] + t[1] + t[2]), compact_index(t[0] - t[1])
-    ('123', None)
+    >>> compact_index(t[0] + t[1] + t[2]), compact_index(t[2] - t[0]), compact_index(2 * t[0])
+    ('123', '3-1', None)
     """
     terms = arg.args if isinstance(arg, sp.Add) else (arg,)
     if isinstance(arg, sp.Add):
         terms = sorted(terms, key=sp.default_sort_key)
-    idx = []
+    idx, minus = [], []
     for t in terms:
-        k = _coordinate_index(t)
+        negative = isinstance(arg, sp.Add) and t.could_extract_minus_sign()
+        k = _coordinate_index(-t if negative else t)
         if k is None:
             return None
-        idx.append(k)
+        (minus if negative else idx).append(k)
+    if not idx or any(k.startswith("\\") for k in idx + minus) and len(idx) + len(minus) > 1:
+        return None
+    tail = "".join("-" + k for k in minus)  # a difference: theta_3 - theta_5 -> 3-5
     if len(idx) == 1:
-        return idx[0]
+        return idx[0] + tail
     if any(len(k) != 1 or not k.isalnum() for k in idx):
-        return None if any(k.startswith("\\") for k in idx) else ",".join(idx)
-    return "".join(idx)
+        return ",".join(idx) + tail
+    return "".join(idx) + tail
 
 
 #: Function names SymPy's printer writes as a command of its own (``\cos``, ``\sinh``).
@@ -414,6 +422,10 @@ class LectureLatexPrinter(SafeLatexPrinter):
     def _as_ordered_terms(self, expr, order=None):
         """Terms in SymPy's order, then stably by the first joint rate they hold.
 
+        A subtracted term is not printed first where an added one of the same
+        first rate exists: ``c_{2} l_{2} - s_{1} l_{1}``, not ``- s_{1} l_{1} + c_{2} l_{2}``
+        (the expression is unchanged; only its printing order).
+
         ``(l_1 s_{23} + l_2 s_3) \\dot{\\theta}_1 + l_2 s_3 \\dot{\\theta}_2``, as on the slides.
         """
         terms = super()._as_ordered_terms(expr, order=order)
@@ -422,11 +434,23 @@ class LectureLatexPrinter(SafeLatexPrinter):
             rates = sorted((r.base_name, r.order) for r in t.atoms(Coordinate) if r.order)
             return (0, rates[0]) if rates else (1, ("", 0))
 
-        return sorted(terms, key=key)
+        return positive_first(sorted(terms, key=key), key)
+
+    def doprint(self, expr):
+        r"""LaTeX of ``expr``; ``\left( … \right)`` only around tall content (fractions, roots, matrices).
+
+        With ``compact=False`` SymPy's own ``\left( … \right)`` everywhere.
+
+        Around letters, indices and dotted rates TeX's ``\left(`` grows past
+        the text's parentheses (a ``\dot`` is enough): the slides' plain
+        ``(\dot{\theta}_{2} + \dot{\theta}_{3})`` is printed instead.
+        """
+        tex = super().doprint(expr)
+        return plain_parentheses(tex) if self._settings.get("compact", True) else tex
 
     def _print_Mul(self, expr):
         """Factors in the slides' order: lengths, sines/cosines by angle, sums, rates."""
-        coeff, factors = expr.as_coeff_mul()
+        coeff, factors = expr.as_coeff_mul(rational=False)
         if len(factors) < 2:
             return super()._print_Mul(expr)
 
@@ -530,7 +554,7 @@ _KINDS = {
 
 
 def _frame(x) -> str:
-    r"""A frame label (letters and digits, as ``SerialChain.frame_label`` gives) as safe LaTeX.
+    r"""A frame label (letters and digits, as ``SerialChain.frame_tex_label`` gives) as safe LaTeX.
 
     A label of two or more letters is a word and is set upright (``\mathrm{Tool}``);
     digits and single letters (``3``, ``i``, ``θ2``) are set as they are.

@@ -136,6 +136,24 @@ class Singularity:
         """``(self,)``: a single condition is a conjunction of one."""
         return (self,)
 
+    @property
+    def is_design(self) -> bool:
+        """Whether the factor has no joint variable: a condition on the design (``a_2 = 0``), singular everywhere."""
+        from .condition_roots import joint_variables
+
+        return not joint_variables(self.factor)
+
+    @property
+    def solution(self):
+        """``(joint variable, roots)`` where the factor has one joint variable, else ``None``.
+
+        ``a_3 s_3 + d_4 c_3`` gives ``(θ_3, (atan2(−d_4, a_3), atan2(−d_4, a_3) + π))``; see
+        :func:`symkin.core.condition_roots.condition_roots`.
+        """
+        from .condition_roots import condition_roots
+
+        return condition_roots(self.factor)
+
     def holds(self, values: Mapping, tol: float = HOLD_TOL) -> bool:
         """Whether the condition holds numerically at ``values`` (symbol or name → number).
 

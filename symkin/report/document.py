@@ -34,6 +34,7 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from ..output import printable, write_text
+from .condition_notes import notation_order, roots_note
 from .layout import Layout, Row
 from .markdown import escape_markdown, inline_math, markdown_math
 from ..core.latex import LectureLatexPrinter, as_printable, escape_text
@@ -242,15 +243,13 @@ class Derivation:
 
         ``s_{2} = 0 \quad (\theta_{2} \in \{0, \pi\})``: the factor in the
         lecture's notation (so the notation block defines ``s_{2}``), the
-        roots as a note when the factor has one variable.
+        roots as a note when the factor has one variable, or one joint variable
+        and constant parameters (``\theta_{3} \in \{\operatorname{atan2}(-d_{4}, a_{3}), \dots + \pi\}``,
+        :attr:`symkin.Singularity.solution`).
         """
         f = singularity.factor
-        v, vals = singularity.variables, singularity.values
-        note = None
-        if isinstance(vals, sp.FiniteSet) and len(v) == 1 and f != v[0]:
-            pr = LectureLatexPrinter(compact=False)
-            note = Tex(r"%s \in \{%s\}" % (pr.doprint(v[0]), ", ".join(pr.doprint(x) for x in vals)),
-                       f"{v[0]} in {sp.sstr(vals)}")
+        roots = roots_note(singularity)
+        note = None if roots is None else Tex(*roots)
         self.equation(LectureLatexPrinter().doprint(f), sp.S.Zero, plain=sp.sstr(f), note=note,
                       numbered=numbered, text=text)
         self._blocks[-1].equations[-1].rhs = f
@@ -312,7 +311,7 @@ class Derivation:
         if width is None:
             width = PAGE_WIDTHS["fragment" if fragment else orientation]
         printer = LectureLatexPrinter()
-        body = self._body(printer, Layout(width, fontsize, printer), fragment)
+        body = self._body(printer, Layout(width, fontsize, printer, min_colsep=3.0), fragment)  # columns 3-5 pt apart
         notation = self._definitions(printer)
         if fragment:
             return "\n".join([r"% symkin fragment: \input it after \usepackage{amsmath}",
@@ -360,7 +359,7 @@ class Derivation:
         return "".join(out)
 
     def _body(self, printer, layout, fragment=False) -> list[str]:
-        lines = []
+        lines, number = [], 0
         section = r"\subsection*" if fragment else r"\section*"
         for b in self._blocks:
             if isinstance(b, _Display):
@@ -376,11 +375,21 @@ class Derivation:
                     lines.append(self._text(b.parts, printer) + "\n")
                 continue
             for e in b.equations:
-                lines += self._display(e, printer, layout)
+                number += e.numbered
+                lines += self._display(e, printer, layout, None if fragment else number)
         return lines
 
-    def _display(self, e, printer, layout) -> list[str]:
-        defs, rows = layout.fit_zero(e.rhs) if e.zero else layout.fit(e.lhs, e.rhs, e.entries)
+    def _display(self, e, printer, layout, number=None) -> list[str]:
+        """An equation's ``align``; ``number`` (None: unknown, a fragment's) sizes the tag it leaves room for."""
+        if not e.numbered:
+            tag = r"\notag"
+        elif e.ref:
+            tag = r"\tag*{\footnotesize lecture eq.~%s\quad\normalsize(\theequation)}" % e.ref
+        else:
+            tag = r"\tag{\theequation}"
+        tag_w = layout.tag_width(number, e.ref) if e.numbered else 0.0
+        defs, rows = (layout.fit_zero(e.rhs, tag_w) if e.zero
+                      else layout.fit(e.lhs, e.rhs, e.entries, tag_width=tag_w))
         out = []
         if defs:
             out.append(r"\begin{align*}")
@@ -389,16 +398,11 @@ class Derivation:
         if e.note:  # beside the last line if it fits there, else on a line of its own
             note = r"\qquad \left(%s\right)" % self._math(e.note, printer)
             last = rows[-1]
-            if last.text is None and layout.row_width(last) + tex_width(note, layout.size) <= layout.width:
+            room = layout.width - (layout.tag_reserve(tag_w) if len(rows) == 1 else 0.0)
+            if last.text is None and layout.row_width(last) + tex_width(note, layout.size) <= room:
                 rows = rows[:-1] + [replace(last, tail=f"{last.tail} {note}")]
             else:
                 rows = rows + [Row(None, text="&" + note)]
-        if not e.numbered:
-            tag = r"\notag"
-        elif e.ref:
-            tag = r"\tag*{\footnotesize lecture eq.~%s\quad\normalsize(\theequation)}" % e.ref
-        else:
-            tag = r"\tag{\theequation}"
         body = []
         for k, r in enumerate(rows):
             t = layout.row_tex(r)
@@ -413,7 +417,7 @@ class Derivation:
             return []
         plain = LectureLatexPrinter(compact=False)
         rows = []
-        for letter, idx, arg in sorted(printer.used, key=lambda u: (len(u[1]), u[1], u[0])):
+        for letter, idx, arg in sorted(printer.used, key=notation_order):
             rows.append(f"${letter}_{{{idx}}} = {_function_of(letter, plain.doprint(arg), isinstance(arg, sp.Add))}$")
         return ["\\paragraph{Notation.} Sines and cosines of the angles and their sums are abbreviated: "
                 + ", ".join(rows) + ".", ""]

@@ -19,12 +19,14 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from .document import Derivation, Tex, plain_name
+from .document import Derivation, Tex
 from .markdown import escape_markdown, inline_math
+from .urdf_documents import DecimalDerivation, document_chain, is_urdf, joints_section
 from ..core.latex import LectureLatexPrinter, escape_math, escape_text, quantity
 from ..core.simplification import trig_equal
 from ..errors import InputError
 from ..kinematics.statics import tip_wrench
+from ..robots.serial import display_name
 
 __all__ = ["robot_derivation", "euler_derivation", "dh_table_latex", "dh_table_text", "dh_table_markdown",
            "frame_tex", "WHAT"]
@@ -140,13 +142,14 @@ def frame_tex(label) -> str:
 
 
 def _frame(chain, i) -> Tex:
-    lab = chain.frame_label(i)
+    lab = chain.frame_tex_label(i)
     return Tex(r"\{%s\}" % frame_tex(lab), "{%s}" % lab)
 
 
 def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
                      progress: Callable | None = None, steps: bool = False, title: str | None = None,
-                     author: str | None = None, form: str = "auto") -> Derivation:
+                     author: str | None = None, form: str = "auto", constants: str = "auto",
+                     digits: int = 6) -> Derivation:
     r"""A derivation document for a chain.
 
     Parameters
@@ -176,6 +179,17 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
         :data:`symkin.model.form.PROGRAM_DOF` joints on (a tilted constant
         rotation counting as two joints) and for decimal angles
         (:func:`symkin.model.form.prefers_program`).
+    constants : {"auto", "named", "decimal", "exact"}
+        How the chain's constant lengths appear: ``"named"`` as parameters
+        ``l_1, l_2, …`` (:func:`symkin.model.constants.name_constants`)
+        whose values are listed once in a table; ``"decimal"`` as decimals
+        of ``digits`` significant digits (stated in the document; the
+        chain's published parameters too); ``"exact"`` as the chain has
+        them; ``"auto"`` (default): named for a URDF robot, whose document
+        also lists its joints as the file writes them
+        (:mod:`symkin.report.urdf_documents`), exact otherwise.
+    digits : int
+        Significant digits for ``constants="decimal"``.
 
     References
     ----------
@@ -201,22 +215,29 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
         raise InputError("--steps shows the closed-form propagation; the program form is itself the steps")
     titles = {"velocities": "link velocities", "fk": "forward kinematics", "jacobian": "Jacobian",
               "singularities": "singularities", "statics": "statics"}
-    doc = Derivation(title if title is not None else f"{chain.name}: {titles[what]}", author)
-    doc.heading("Denavit-Hartenberg parameters")
+    source = chain
+    chain, numbers = document_chain(chain, constants, digits)  # a URDF's lengths as l_1, l_2, ... (or decimals)
+    doc = Derivation(title if title is not None else f"{display_name(chain.name)}: {titles[what]}", author)
+    if numbers is not None:
+        doc = DecimalDerivation(doc.title, numbers, author, digits)
     conv = chain.steps[0].dh[0] if chain.steps[0].dh else "general"
     pr = LectureLatexPrinter()
-    doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *_commas(list(chain.coordinates)), "."])
-    doc.paragraph(dh_table_latex(chain), latex=True, plain=dh_table_text(chain), markdown=dh_table_markdown(chain))
+    if not is_urdf(source):
+        doc.heading("Denavit-Hartenberg parameters")
+        doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *_commas(list(chain.coordinates)), "."])
+        shown = chain if numbers is None else chain.subs(numbers)  # the table in the numbers of the equations
+        doc.paragraph(dh_table_latex(shown), latex=True, plain=dh_table_text(shown), markdown=dh_table_markdown(shown))
+    joints_section(doc, source, chain, numbers, digits, constants)  # a URDF's joints as written; named constants' values
     if program:
         _program_sections(doc, chain, what, 0 if frame is None else chain.check_index(frame), progress)
         return doc
     if what == "fk":
         doc.heading("Link transforms")
         for i in range(1, chain.n_frames + 1):
-            doc.equation(quantity("T", chain.frame_label(i), chain.frame_label(i - 1)), chain.transform(i, i - 1))
+            doc.equation(quantity("T", chain.frame_tex_label(i), chain.frame_tex_label(i - 1)), chain.transform(i, i - 1))
         N = chain.n_frames
         doc.heading("End-effector pose")
-        doc.equation(quantity("T", chain.frame_label(N), 0), chain.transform(N))
+        doc.equation(quantity("T", chain.frame_tex_label(N), 0), chain.transform(N))
         return doc
     if what in ("jacobian", "singularities", "statics"):
         chain.link_velocities(progress=progress)
@@ -253,7 +274,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
                             "V_i = R (V_(i-1) + omega_(i-1) x O_i) + d_dot_i Z"), ref="16")
     for e in vel[1:]:
         i = e.frame
-        lab, prev = chain.frame_label(i), chain.frame_label(i - 1)
+        lab, prev = chain.frame_tex_label(i), chain.frame_tex_label(i - 1)
         joint = chain.steps[i - 1].joint
         if steps:
             what_joint = "rotary joint" if joint.rotates else "prismatic joint" if joint.translates else "fixed frame"
@@ -270,10 +291,13 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     if j != N:
         described = vel.described(N, j)
         doc.heading(["Last frame described in frame ", _frame(chain, j)],
-                    plain=f"Last frame described in frame {{{chain.frame_label(j)}}}")
-        lab = chain.frame_label(N)
-        doc.equation(quantity("omega", lab, chain.frame_label(j)), described.omega, entries="xyz")
-        doc.equation(quantity("V", lab, chain.frame_label(j)), described.v, entries="xyz")
+                    plain=f"Last frame described in frame {{{chain.frame_tex_label(j)}}}")
+        lab = chain.frame_tex_label(N)
+        in_base = j == 0  # the lecture's eqs. 17-18: the last frame's velocities rewritten in {0}
+        doc.equation(quantity("omega", lab, chain.frame_tex_label(j)), described.omega, entries="xyz",
+                     ref="17" if in_base else None)
+        doc.equation(quantity("V", lab, chain.frame_tex_label(j)), described.v, entries="xyz",
+                     ref="18" if in_base else None)
     return doc
 
 
@@ -282,11 +306,11 @@ def _program_sections(doc, chain, what, j, progress):
 
     N = chain.n_frames
     if what == "fk":
-        p, lhs = fk_program(chain, j, progress), quantity("T", chain.frame_label(N), chain.frame_label(j))
+        p, lhs = fk_program(chain, j, progress), quantity("T", chain.frame_tex_label(N), chain.frame_tex_label(j))
     elif what == "jacobian":
-        p, lhs = chain.jacobian(frame=j, form="program", progress=progress), quantity("J", ref=chain.frame_label(j))
+        p, lhs = chain.jacobian(frame=j, form="program", progress=progress), quantity("J", ref=chain.frame_tex_label(j))
     elif what == "velocities":
-        p, lhs = twist_program(chain, j, progress), quantity("twist", chain.frame_label(N), chain.frame_label(j))
+        p, lhs = twist_program(chain, j, progress), quantity("twist", chain.frame_tex_label(N), chain.frame_tex_label(j))
     else:
         f, n = tip_wrench(chain)  # f_x ... n_z, unless the robot has parameters of those names
         p, lhs = statics_program(chain, f, n, j, progress), r"\tau"
@@ -312,7 +336,7 @@ _J_ROWS = Tex(r"[\mathbf{V};\ \omega]", "[V; omega]")
 
 def _jacobian_sections(doc, chain, what, frame):
     from ..kinematics.jacobian import compact_jacobian
-    from ..core.simplification import count_ops_cse
+    from .singularity_sections import condition_sections
 
     N = chain.n_frames
     j = 0 if frame is None else chain.check_index(frame)
@@ -320,17 +344,13 @@ def _jacobian_sections(doc, chain, what, frame):
         J = chain.jacobian(frame=j, form="closed")  # this section shows closed forms (auto may take a program)
         doc.heading(["Geometric Jacobian ", _J_ROWS, " of frame ", _frame(chain, N), ", described in frame ",
                      _frame(chain, j)])
-        name = quantity("J", ref=chain.frame_label(j))
+        name = quantity("J", ref=chain.frame_tex_label(j))
         doc.equation(name, J.matrix)
-        doc.paragraph([Tex(name, plain_name(name)), f" takes {count_ops_cse(J.matrix)} operations after "
-                       "common-subexpression elimination."])
         C = compact_jacobian(chain)
         if C.frame != j:
             doc.heading(["The most compact description: frame ", _frame(chain, C.frame)])
-            name = quantity("J", ref=chain.frame_label(C.frame))
+            name = quantity("J", ref=chain.frame_tex_label(C.frame))
             doc.equation(name, C.matrix)
-            doc.paragraph([Tex(name, plain_name(name)), f" takes {count_ops_cse(C.matrix)} operations after "
-                           "common-subexpression elimination."])
         return
     if what == "singularities":
         doc.heading("Singularities in the velocity domain")
@@ -351,20 +371,7 @@ def _jacobian_sections(doc, chain, what, frame):
         if sing.dropped:
             doc.paragraph(["Factors that never vanish (dropped): ",
                            *_commas(list(sing.dropped)), "."])
-        if len(sing):
-            doc.paragraph("Singular where any one of these holds:" if all(hasattr(s, "factor") for s in sing)
-                          else "Singular on each of these families:")
-        for k, s in enumerate(sing, start=1):
-            if hasattr(s, "factor"):
-                doc.condition(s)
-                continue
-            doc.paragraph([f"Family {k}: singular where all of these hold together"
-                           + (f" ({s.reading})" if getattr(s, "reading", None) else "") + ":"], plain=str(s))
-            for c in s.conditions:
-                doc.condition(c, numbered=c is s.conditions[0], text=False)
-        if not sing.exact:
-            doc.paragraph("These families are singular (each proved: every minor vanishes on it); "
-                          "the whole singular set is where all the minors vanish together.")
+        condition_sections(doc, chain, sing)  # design and configurations apart, named from the geometry
         return
     f, n = tip_wrench(chain)  # f_x ... n_z, unless the robot has parameters of those names
     doc.heading(["Joint torques and forces for a wrench ", Tex(r"\mathcal{F} = [\mathbf{f};\ \mathbf{n}]",

@@ -32,14 +32,14 @@ from __future__ import annotations
 import re
 from ..errors import InputTypeError
 
-__all__ = ["tex_width"]
+__all__ = ["tex_width", "text_width"]
 
 # cmmi10 widths in pt at 10 pt (italic letters), rounded up
 _ITALIC = dict(zip("abcdefghijklmnopqrstuvwxyz",
                    [5.3, 4.3, 4.4, 5.3, 4.7, 4.9, 4.8, 5.8, 3.5, 4.2, 5.3, 3.0, 8.8, 6.0, 4.9, 5.1, 4.5, 4.6,
                     4.7, 3.7, 5.8, 4.9, 7.2, 5.8, 5.0, 4.7]))
-_ITALIC.update(dict(zip("ABCDEFGHIJKLMNOPQRSTUVWXYZ",
-                        [7.5, 7.6, 7.2, 8.3, 7.4, 6.5, 7.9, 8.3, 4.4, 5.6, 8.5, 6.9, 9.8, 8.1, 7.7, 6.5, 7.9,
+_ITALIC.update(dict(zip("ABCDEFGHIJKLMNOPQRSTUVWXYZ",  # J with its italic correction ([J] is everywhere)
+                        [7.5, 7.6, 7.2, 8.3, 7.4, 6.5, 7.9, 8.3, 4.4, 6.5, 8.5, 6.9, 9.8, 8.1, 7.7, 6.5, 7.9,
                          7.6, 6.2, 5.9, 6.9, 5.9, 9.5, 8.3, 5.9, 6.9])))
 _UPRIGHT_LOWER = 5.1   # cmr10 average lowercase
 _UPRIGHT_UPPER = 7.4
@@ -66,6 +66,14 @@ _FIXED = {  # control words with a fixed width at 10 pt (spacing included)
     "wedge": _BIN, "vee": _BIN, "sum": 14.5, "prod": 12.8, "hat": 5.0, "lbrace": 5.0, "rbrace": 5.0,
     "lvert": 2.8, "rvert": 2.8, "lVert": 5.0, "rVert": 5.0, "sqcup": _BIN, "mid": _REL,
 }
+#: The same in a sub- or superscript, where TeX adds no space around binary operators, relations and
+#: punctuation (The TeXbook, ch. 18): the glyph alone.
+_SCRIPT_FIXED = dict(_FIXED, cdot=2.8, times=7.8, pm=7.8, mp=7.8, circ=5.0, ast=5.0, bullet=5.0, wedge=7.8,
+                     vee=7.8, sqcup=7.8, ldots=8.4, cdots=8.4, dots=8.4, **{"in": 6.7},
+                     **dict.fromkeys(("leq", "geq", "neq", "equiv", "approx", "triangleq", "sim", "mid"), 7.8),
+                     **dict.fromkeys(("Leftrightarrow", "Rightarrow", "to"), 10.0))
+_SCRIPT_CHAR = {"+": 7.8, "-": 7.8, "=": 7.8, "<": 7.8, ">": 7.8, ",": 2.8, ";": 2.8}
+_SCRIPT = 0.9  # a scale below this is a sub- or superscript
 _OPERATORS = {"sin", "cos", "tan", "cot", "sec", "csc", "arcsin", "arccos", "arctan", "sinh", "cosh",
               "tanh", "det", "log", "ln", "exp", "max", "min", "operatorname", "atan", "atan2", "sign"}
 _ONE_ARG_SAME = {"dot", "ddot", "dddot", "ddddot", "hat", "bar", "tilde", "vec", "check", "breve",
@@ -106,13 +114,20 @@ def tex_width(tex: str, size: float = 10.0) -> float:
     if not isinstance(tex, str):
         raise InputTypeError(f"expected LaTeX as a string, not {type(tex).__name__}")
     toks = [t for t in _TOKEN.findall(tex) if not t.isspace()]
-    w, _, _ = _Seq(toks).run(0, 1.0, stop=())
+    w, _, _ = _Seq(toks, size).run(0, 1.0, stop=())
     return max(w, 0.0) * size / 10.0
 
 
+#: Script and scriptscript glyphs relative to the text's, by document size: cmr7/cmr5 at 10 pt, cmr8/cmr6 at
+#: 11 and 12 pt (the article class), each relatively wider than its nominal 70 % / 50 %.
+_SCRIPT_SCALE = {10: (0.8, 0.65), 11: (0.775, 0.62), 12: (0.74, 0.58)}
+
+
 class _Seq:
-    def __init__(self, toks):
+    def __init__(self, toks, size=10.0):
         self.t = toks
+        self.fixed = 10.0 / size  # a length that does not grow with the font (\arraycolsep, \scriptspace)
+        self.small = _SCRIPT_SCALE.get(int(size), _SCRIPT_SCALE[10] if size < 10.5 else _SCRIPT_SCALE[12])
 
     def run(self, i, scale, stop):
         """Width of tokens from ``i`` up to a stop token at this level: ``(width, i, stopper)``."""
@@ -140,11 +155,11 @@ class _Seq:
         """One or two scripts after an atom: the wider one counts (they stack)."""
         widths = []
         t = self.t
-        small = 0.8 if scale > 0.9 else 0.65  # cmr7/cmr5 glyphs are relatively wider than 70 %/50 %
+        small = self.small[0] if scale > 0.9 else self.small[1]
         while i < len(t) and t[i] in ("^", "_") and len(widths) < 2:
             i, w = self._atom(i + 1, small, ())
             widths.append(w)
-        return i, (max(widths) if widths else 0.0) + 0.5 * scale
+        return i, (max(widths) if widths else 0.0) + 0.5 * self.fixed  # \scriptspace
 
     def _group(self, i, scale):
         """A braced group (or a single token) starting at ``i``: ``(i_after, width)``."""
@@ -175,10 +190,11 @@ class _Seq:
         tok = t[i]
         if tok == "{":
             return self._group(i, scale)
+        script = scale < _SCRIPT
         if not tok.startswith("\\") or len(tok) == 2 and not tok[1].isalpha():
             if tok.startswith("\\"):
-                return i + 1, _FIXED.get(tok[1:], 5.0) * scale
-            return i + 1, _char(tok) * scale
+                return i + 1, (_SCRIPT_FIXED if script else _FIXED).get(tok[1:], 5.0) * scale
+            return i + 1, (_SCRIPT_CHAR.get(tok) if script and tok in _SCRIPT_CHAR else _char(tok)) * scale
         name = tok[1:].rstrip("*")
         if name in ("left", "right", "bigl", "bigr", "Bigl", "Bigr", "big", "Big", "biggl", "biggr"):
             d = t[i + 1] if i + 1 < len(t) else "."
@@ -189,7 +205,7 @@ class _Seq:
             return j, max(a, b) + 2.4 * scale
         if name == "sqrt":
             j, a = self._group(i + 1, scale)
-            return j, a + 8.4 * scale
+            return j, a + 10.4 * scale  # the radical sign, as pdflatex sets it over a sum of squares
         if name in ("text", "textrm", "textit", "mathrm", "mathsf", "mathtt", "textnormal", "mbox"):
             j, raw = self._raw_group(i + 1)
             return j, _upright(raw) * scale
@@ -215,7 +231,7 @@ class _Seq:
             return j, (float(m.group(1)) * (10.0 if m.group(2) == "em" else 1.0) if m else 10.0) * scale
         if name in _GREEK:
             return i + 1, _GREEK[name] * scale
-        return i + 1, _FIXED.get(name, 8.0) * scale
+        return i + 1, (_SCRIPT_FIXED if script else _FIXED).get(name, 8.0) * scale
 
     def _environment(self, i, scale):
         t = self.t
@@ -243,7 +259,7 @@ class _Seq:
                 continue
             j, _ = self._raw_group(j + 1)  # \end{env}
             break
-        sep = 10.0 * scale if env not in ("aligned", "split", "gathered") else 0.0
+        sep = 10.0 * self.fixed if env not in ("aligned", "split", "gathered") else 0.0
         width = sum(cols) + sep * max(len(cols) - 1, 0)
         if env in ("pmatrix", "bmatrix", "Bmatrix", "vmatrix", "Vmatrix"):
             width += 2 * min(4.0 + 1.5 * nrows, 9.0) * scale
@@ -284,6 +300,20 @@ def _char(ch: str) -> float:
     return 8.0
 
 
+def text_width(text: str, size: float = 10.0) -> float:
+    r"""The estimated width, in pt, of plain text set upright (cmr) at ``size``, e.g. an equation's tag.
+
+    Examples
+    --------
+    >>> from symkin.report.tex_width import text_width
+    >>> round(text_width("(12)"), 1), text_width("lecture eq. 14", 9) < text_width("lecture eq. 14", 11)
+    (17.8, True)
+    """
+    if not isinstance(text, str):
+        raise InputTypeError(f"expected text as a string, not {type(text).__name__}")
+    return _upright(text) * size / 10.0
+
+
 def _upright(text: str) -> float:
     w = 0.0
     for ch in re.sub(r"\\[A-Za-z]+\s*|[{}]", "M", text):
@@ -291,7 +321,9 @@ def _upright(text: str) -> float:
             w += _UPRIGHT_LOWER if ch.islower() else 2.8
         elif ch.isdigit():
             w += _DIGIT
-        elif ch == " ":
+        elif ch in "()[]":
+            w += 3.9 if ch in "()" else 2.8
+        elif ch in " ~":
             w += 3.4
         else:
             w += _UPRIGHT_UPPER

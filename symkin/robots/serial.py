@@ -41,6 +41,8 @@ __all__ = [
     "LONG_CHAINS",
     "CLOSED_FORM",
     "ALIASES",
+    "DISPLAY_NAMES",
+    "display_name",
     "get",
 ]
 
@@ -470,6 +472,27 @@ CATALOGUE = {
     "mobile-iiwa": mobile_iiwa,
     "snake20": snake20,
 }
+
+
+#: The robots' own names, for titles (the catalogue's names are slugs for the command line).
+DISPLAY_NAMES = {
+    "planar-2r": "Planar 2R arm", "planar-3r": "Planar 3R manipulator", "scara": "SCARA", "stanford": "Stanford arm",
+    "puma560": "PUMA 560", "ur5": "UR5", "spherical-wrist": "Spherical wrist", "cylindrical": "Cylindrical arm",
+    "panda": "Franka Emika Panda", "iiwa14": "KUKA LBR iiwa 14", "gen3": "Kinova Gen3",
+    "mobile-iiwa": "Mobile KUKA LBR iiwa", "snake20": "Planar 20-link snake",
+}
+
+
+def display_name(name: str) -> str:
+    """A robot's name for a title: the catalogue's display name of a catalogue slug, else ``name`` itself.
+
+    Examples
+    --------
+    >>> from symkin.robots.serial import display_name
+    >>> display_name("puma560"), display_name("ur5"), display_name("my_arm")
+    ('PUMA 560', 'UR5', 'my_arm')
+    """
+    return DISPLAY_NAMES.get(name, name)
 
 
 #: Catalogue arms with :data:`symkin.model.form.PROGRAM_DOF` joints or more: ``chain.jacobian()``

@@ -18,8 +18,8 @@ def test_planar_3r_frame_3_velocity():
     """³V₃ prints as on the slide: (l₁s₂₃ + l₂s₃)θ̇₁ + l₂s₃θ̇₂."""
     v = robots.planar_3r().link_velocities()[3].v
     assert latex(v) == (
-        r"\begin{pmatrix}\left(l_{1} s_{23} + l_{2} s_{3}\right) \dot{\theta}_{1} + l_{2} s_{3} \dot{\theta}_{2}"
-        r"\\\left(l_{1} c_{23} + l_{2} c_{3}\right) \dot{\theta}_{1} + l_{2} c_{3} \dot{\theta}_{2}\\0\end{pmatrix}"
+        r"\begin{pmatrix}(l_{1} s_{23} + l_{2} s_{3}) \dot{\theta}_{1} + l_{2} s_{3} \dot{\theta}_{2}"
+        r"\\(l_{1} c_{23} + l_{2} c_{3}) \dot{\theta}_{1} + l_{2} c_{3} \dot{\theta}_{2}\\0\end{pmatrix}"
     )
 
 
@@ -27,8 +27,8 @@ def test_eq18_latex():
     """Eq. 18: -l₁s₁θ̇₁ - l₂s₁₂(θ̇₁+θ̇₂) - l₃s₁₂₃(θ̇₁+θ̇₂+θ̇₃)."""
     v = robots.planar_3r().link_velocities().base()[4].v
     assert latex(v[0]) == (
-        r"- l_{1} s_{1} \dot{\theta}_{1} - l_{2} s_{12} \left(\dot{\theta}_{1} + \dot{\theta}_{2}\right)"
-        r" - l_{3} s_{123} \left(\dot{\theta}_{1} + \dot{\theta}_{2} + \dot{\theta}_{3}\right)"
+        r"- l_{1} s_{1} \dot{\theta}_{1} - l_{2} s_{12} (\dot{\theta}_{1} + \dot{\theta}_{2})"
+        r" - l_{3} s_{123} (\dot{\theta}_{1} + \dot{\theta}_{2} + \dot{\theta}_{3})"
     )
 
 
@@ -49,9 +49,9 @@ def test_compact_false_is_plain_sympy():
 
 def test_powers_and_fallbacks():
     assert latex(cos(t1) ** 2) == "c_{1}^{2}"
-    # a difference has no compact name: SymPy's own form
-    assert latex(sin(t1 - t2)) == r"\sin{\left(\theta_{1} - \theta_{2} \right)}"
-    assert latex(sin(2 * t1)) == r"\sin{\left(2 \theta_{1} \right)}"
+    # a difference is abbreviated like a sum (issue 25.3); a multiple has no compact name: SymPy's form
+    assert latex(sin(t1 - t2)) == r"s_{1-2}"
+    assert latex(sin(2 * t1)) == r"\sin{(2 \theta_{1})}"
     # a plain Symbol without subscript: c_{x}
     x = sp.Symbol("x", real=True)
     assert latex(cos(x)) == "c_{x}"
@@ -108,3 +108,10 @@ def test_repr_latex_of_results():
     tex = vel._repr_latex_()
     assert tex.startswith("$$") and tex.endswith("$$")
     assert r"{}^{\mathrm{Tool}}\mathbf{V}_{\mathrm{Tool}}" in tex and r"{}^{3}\omega_{3}" in tex
+
+
+def test_a_decimal_coefficient_comes_first_as_a_rational_one_does():
+    # decimal documents of URDF robots (issue 25.3): "0.0823 c_5", not "c_5 · 0.0823"
+    t5, = symkin.coordinates("theta_5")
+    assert symkin.latex(sp.Float(0.0823) * sp.cos(t5)) == "0.0823 c_{5}"
+    assert symkin.latex(-sp.Float(0.0823) * sp.cos(t5) * sp.sin(t5)) == "- 0.0823 c_{5} s_{5}"

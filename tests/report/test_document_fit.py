@@ -5,7 +5,9 @@ documents and the closed mechanisms are compiled in A4 portrait and
 landscape; the log must hold no ``Overfull \\hbox``. The first page of each
 portrait document is rendered to PNG (pdftoppm, poppler-utils) under
 ``test-artifacts/pages/`` (or ``$SYMKIN_ARTIFACTS/pages``) for people to look
-at, and a grey rendering is checked for ink. The README's fragment example
+at, and a grey rendering is checked for ink; every equation tag is read back
+from the PDF beside its equation (amsmath sets a tag that does not fit on a
+line of its own). The README's fragment example
 is run as a user would: the CLI writes the fragment, the user's own
 document ``\\input``s it. The width estimate the layout relies on is checked
 against widths pdflatex measures.
@@ -24,6 +26,7 @@ import pytest
 from symkin import robots
 from symkin.report.lecture_documents import WHAT, euler_derivation, robot_derivation
 from symkin.core.latex import LectureLatexPrinter
+from symkin.report.layout import _SAFETY
 from symkin.report.tex_width import tex_width
 from support import ROOT
 
@@ -31,6 +34,7 @@ pytestmark = [pytest.mark.symbolic, pytest.mark.slow]  # pdflatex, every robot x
 
 PDFLATEX = shutil.which("pdflatex")
 PDFTOPPM = shutil.which("pdftoppm")
+PDFTOTEXT = shutil.which("pdftotext")
 ARTIFACTS = Path(os.environ.get("SYMKIN_ARTIFACTS", ROOT / "test-artifacts")) / "pages"
 
 
@@ -66,8 +70,40 @@ def _fits(doc, tmp_path: Path, stem: str, png: bool = False) -> None:
         bad = _overfull(log)
         assert not bad, f"{stem} ({orientation}): {len(bad)} overfull lines, e.g. {bad[:3]}"
         assert pages >= 1
+        fallen = _fallen_tags(tex.with_suffix(".pdf"))
+        assert not fallen, f"{stem} ({orientation}): tags on a line of their own: {fallen[:5]}"
         if png and orientation == "portrait":
             _first_page(tex.with_suffix(".pdf"), stem)
+
+
+def _words(pdf: Path):
+    """``[(page, x0, y0, x1, y1, word, page width)]`` of a PDF, from ``pdftotext -bbox``."""
+    _require(PDFTOTEXT, "pdftotext", "poppler-utils")
+    out = subprocess.run([PDFTOTEXT, "-bbox", str(pdf), "-"], capture_output=True, text=True, check=True,
+                         timeout=120).stdout
+    words = []
+    for n, page in enumerate(out.split("<page")[1:], 1):
+        width = float(re.search(r'width="([\d.]+)"', page).group(1))
+        for x0, y0, x1, y1, w in re.findall(r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" '
+                                            r'yMax="([\d.]+)">([^<]*)</word>', page):
+            words.append((n, float(x0), float(y0), float(x1), float(y1), w, width))
+    return words
+
+
+def _fallen_tags(pdf: Path) -> list[str]:
+    """Equation tags (``(23)`` at the right margin, with ``lecture eq. 13`` before it) with nothing beside them."""
+    words = _words(pdf)
+    bad = []
+    for n, x0, y0, x1, y1, w, width in words:
+        if not re.fullmatch(r"\(\d+\)", w) or x0 < 0.75 * width:
+            continue
+        page = [v for v in words if v[0] == n]
+        tag = [v for v in page if abs(v[4] - y1) < 2.5 and x0 - 90 < v[1] <= x0
+               and (v[5] in ("lecture", "eq.", w) or re.fullmatch(r"\d+(-\d+)?[a-z]?", v[5]))]
+        left = min(v[1] for v in tag)
+        if not any(v[3] < left - 2 and v[2] < y1 and v[4] > y0 for v in page):
+            bad.append(f"page {n}: {w}")
+    return bad
 
 
 def _first_page(pdf: Path, stem: str) -> None:
@@ -142,7 +178,7 @@ def test_readme_fragment_in_a_users_own_document(tmp_path):
 
 
 def test_width_estimate_against_pdflatex(tmp_path):
-    """tex_width is never more than 5 % short of pdflatex's width (the layout's margin) nor 35 % over."""
+    """tex_width is never below the layout's margin of pdflatex's width (98 %) nor 20 % over (issue 25.3: was 35 %)."""
     p = LectureLatexPrinter()
     samples = []
     for name in ("puma560", "ur5", "stanford", "panda", "scara"):
@@ -154,6 +190,8 @@ def test_width_estimate_against_pdflatex(tmp_path):
                 samples += [p.doprint(t) for t in getattr(e, "args", ())[:3] if e.is_Add]
         samples.append(p.doprint(J[:, 0]))
         samples.append(p.doprint(chain.transform(2)))
+    samples.append(p.doprint(robots.ur5().jacobian(frame=4).matrix))  # issue 25.3: fits one line, closer columns
+    samples += [r"{}^{4}[J] =", r"{}^{6}\omega_{6,x} =", r"x_{12345}", r"[J]_{\ast 1\ldots 2}"]
     samples += [r"{}^{0}\mathbf{V}_{\mathrm{Tool}}", r"{}^{0}[J]_{\ast 1\ldots 3}", r"\frac{a + b}{c}",
                 r"\sqrt{x^{2} + y^{2}}", r"\alpha\beta\gamma\omega\theta\phi\psi", r"- \dot{\theta}_{1}",
                 r"\left(\beta \in \{0, \pi\}\right)", r"u_{12} s_{1} + u_{3} c_{123}"]
@@ -167,8 +205,9 @@ def test_width_estimate_against_pdflatex(tmp_path):
     assert len(measured) == len(samples)
     ratios = np.array([tex_width(s, 11) / w for s, w in zip(samples, measured) if w > 0])
     worst = samples[int(np.argmin(ratios))]
-    assert ratios.min() >= 0.95, (ratios.min(), worst)
-    assert ratios.max() <= 1.35, (ratios.max(), samples[int(np.argmax(ratios))])
+    assert ratios.min() >= _SAFETY, (ratios.min(), worst)
+    assert ratios.max() <= 1.2, (ratios.max(), samples[int(np.argmax(ratios))])
+    assert np.median(ratios) <= 1.03, np.median(ratios)  # calibrated: a matrix that fits is not split
 
 
 @pytest.mark.parametrize("name", ["planar_3r", "puma560", "ur5"])
@@ -176,3 +215,28 @@ def test_link_acceleration_documents_fit(name, tmp_path):
     """Issue 14's accelerations, printed like the velocity equations (one equation per link quantity)."""
     doc = robots.get(name).link_accelerations().to_derivation()
     _fits(doc, tmp_path, f"{name}_accelerations")
+
+
+def test_layout_details_on_the_page(tmp_path):
+    """Issue 25.3, read back from the pages: PUMA --steps eq. 23's tag beside its row; the PUMA's ⁰J in
+    three blocks of two columns (was 2 + 3 + 1); the UR5's ⁴J on one line with its tag (was split 3 + 3)."""
+    steps = tmp_path / "puma_steps.tex"
+    robot_derivation(robots.puma560(), "velocities", steps=True).write(str(steps))
+    _compile(steps)
+    assert not _fallen_tags(steps.with_suffix(".pdf"))
+    tex = steps.read_text()
+    first = next(l for l in tex.splitlines() if l.startswith(r"{}^{6}\omega_{6,x} &="))
+    assert r"lecture eq.~13" in first
+    jac = tmp_path / "puma_jacobian.tex"
+    robot_derivation(robots.puma560(), "jacobian").write(str(jac))
+    tex = jac.read_text()
+    assert [m for m in re.findall(r"\{\}\^\{0\}\[J\]_\{\\ast ([^}]*)\}", tex)] == [
+        r"1\ldots 2", r"3\ldots 4", r"5\ldots 6"]
+    ur5 = tmp_path / "ur5_jacobian.tex"
+    robot_derivation(robots.ur5(), "jacobian", frame=4).write(str(ur5))
+    tex = ur5.read_text()
+    assert r"{}^{4}[J] &= {\setlength{\arraycolsep}{" in tex and r"{}^{4}[J]_{\ast" not in tex
+    for doc in (jac, ur5):
+        log, _ = _compile(doc)
+        assert not _overfull(log) and not _fallen_tags(doc.with_suffix(".pdf"))
+    assert any(v[5] == "(1)" for v in _words(ur5.with_suffix(".pdf")))  # the tag is read back at all

@@ -114,4 +114,4 @@ def test_an_undefined_function_name_is_printed_like_a_symbol_name():
     x = sp.Symbol("x")
     tex = latex(sp.Function(r"\href{javascript:alert(1)}{x}")(x) + sp.Function(r"\input{/etc/passwd}")(x))
     assert "\\href" not in tex and "\\input" not in tex and "\\backslash{}href" in tex
-    assert latex(sp.Function("f_1")(x)) == r"f_{1}{\left(x \right)}"
+    assert latex(sp.Function("f_1")(x)) == r"f_{1}{(x)}"  # plain parentheses around short content (issue 25.3)

@@ -132,7 +132,8 @@ def test_widths_grow_with_content_and_font_size():
         tex = " + ".join(terms)
         longer = tex + r" - \alpha c_{123}"
         assert tex_width(longer) > tex_width(tex) > 0
-        assert tex_width(tex, 12) == pytest.approx(1.2 * tex_width(tex, 10))
+        # scripts are relatively narrower at 12 pt (cmr8, not 8.4 pt) and \scriptspace does not grow (issue 25.3)
+        assert 1.1 * tex_width(tex, 10) < tex_width(tex, 12) <= 1.2 * tex_width(tex, 10)
 
 
 def test_document_options_and_their_errors():
@@ -242,7 +243,7 @@ def test_steps_chain_each_step_applies_eq_13_and_14():
 
 def test_jupyter_markdown_of_a_document_is_lecture_notation():
     md = robot_derivation(robots.puma560(), "jacobian")._repr_markdown_()
-    assert md.startswith("## puma560: Jacobian") and "| $i$ |" in md
+    assert md.startswith("## PUMA 560: Jacobian") and "| $i$ |" in md
     assert r"c_{1}" in md and r"\sin{\left(" not in md and r"\begin{tabular}" not in md
     assert Tex(r"\alpha").latex == r"\alpha"
     with pytest.raises(ValueError, match="unbalanced"):
