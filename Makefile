@@ -4,7 +4,9 @@
 # peers: SciPy, Pinocchio, the notebook runner). `make test` after `make demo`
 # upgrades the same venv. One stamp per install, each newer than pyproject.toml.
 # Conveniences: `make test-fast` (the fast tier, -m "not slow"), `make notebooks`
-# (JupyterLab on notebooks/), `make bench`.
+# (JupyterLab on notebooks/, with the `notebooks` extra: Matplotlib, JAX, CasADi and Dask; not PyTorch,
+# a large download: notebook 7 skips its section without it, `pip install 'symkin[torch]'` adds it),
+# `make bench`.
 PYTHON ?= python3
 VENV   ?= .venv
 BIN     = $(VENV)/bin

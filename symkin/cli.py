@@ -7,7 +7,7 @@ Sub-commands
     (eqs. 6 and 8) and print them as text and LaTeX.
 ``symkin robots``
     List the robot catalogue.
-``symkin derive [ROBOT] [--what velocities|jacobian|singularities|statics|fk] [--frame N] [--format text|latex|python|c] [--tip LINK] [-o FILE|DIR/]``
+``symkin derive [ROBOT] [--what velocities|jacobian|singularities|statics|fk] [--frame N|LINK] [--format text|latex|python|c] [--tip LINK] [-o FILE|DIR/]``
     Closed forms for a catalogue robot (serial, or closed: ``five-bar``,
     ``3-rpr``, ...) or a robot file (``.toml``, ``.urdf``; ``--tip`` picks
     a branched URDF's branch); with no ROBOT, the lecture's planar 3R.
@@ -17,7 +17,9 @@ Sub-commands
 
 Documents (``--format text`` or ``latex``) take ``--steps`` (Euler angles:
 R, Ṙ, the skew matrix, ω, eqs. 3-8; robots: each propagation step, eqs.
-13-16), ``--title``, ``--author``; LaTeX also ``--landscape`` (default A4
+13-16), ``--title``, ``--author``; text also ``--columns N`` (the width lines
+are wrapped to: default ``$COLUMNS``, the terminal's, else 80; 0: none);
+LaTeX also ``--landscape`` (default A4
 portrait), ``--fragment`` (the body only, to ``\input`` into one's own
 notes) and ``--width PT`` (the text width the equations are fitted to).
 
@@ -47,7 +49,7 @@ import sys
 import sympy as sp
 
 from .errors import SymkinError
-from .output import printable
+from .output import MIN_COLUMNS, printable, rst_to_text, table_text, text_columns, wrap_text
 from .version import __version__
 
 _EULER_NAMES = ("alpha", "beta", "gamma")
@@ -110,6 +112,12 @@ class _Progress:
         self.label = label
         self.enabled = enabled
 
+    def note(self, text: str) -> None:
+        """One line of its own (``symkin: panda: jacobian as a program (7 joints, ...)``), when enabled."""
+        if self.enabled:
+            sys.stderr.write(printable(f"symkin: {text}") + "\n")
+            sys.stderr.flush()
+
     def __call__(self, i: int, n: int) -> None:
         if self.enabled:
             sys.stderr.write("\r" + printable(f"symkin: {self.label}: frame {i}/{n}"))
@@ -145,11 +153,20 @@ def _check_document_options(args) -> None:
                 raise _Usage(f"{flag} shapes a LaTeX document: add --format latex")
     if args.format in ("python", "c"):
         for flag, given in (("--steps", args.steps), ("--title", args.title is not None),
-                            ("--author", args.author is not None)):
+                            ("--author", args.author is not None), ("--constants", args.constants is not None),
+                            ("--digits", args.digits is not None)):
             if given:
                 raise _Usage(f"{flag} is for documents (--format text or latex), not --format {args.format}")
+    if args.digits is not None and args.constants != "decimal":
+        raise _Usage("--digits is the precision of --constants decimal: add --constants decimal")
+    if args.digits is not None and not 1 <= args.digits <= 15:
+        raise _Usage(f"--digits {args.digits}: significant digits between 1 and 15")
     if args.fragment and (args.title is not None or args.author is not None):
         raise _Usage("a --fragment has no title or author (it is \\input into your document, which has them)")
+    if args.columns is not None and args.format != "text":
+        raise _Usage(f"--columns wraps a text document: it is for --format text, not --format {args.format}")
+    if args.columns is not None and 0 != args.columns < MIN_COLUMNS:
+        raise _Usage(f"--columns {args.columns}: at least {MIN_COLUMNS} columns (0: no wrapping)")
 
 
 def _retitle(doc, args):
@@ -171,7 +188,8 @@ def _emit(doc, fmt: str, output: str | None, args=None) -> None:
         else:
             sys.stdout.write(doc.to_latex(**opts))
         return
-    _write_or_print(doc.to_text() + "\n", output)
+    columns = text_columns(getattr(args, "columns", None), terminal=not output)   # --columns, COLUMNS, 80
+    _write_or_print(wrap_text(doc.to_text(), columns and max(columns, MIN_COLUMNS)) + "\n", output)
 
 
 def _ident(name: str) -> str:
@@ -210,6 +228,8 @@ def _derive_euler(args) -> int:
                      f"of E; the default), not {args.what!r}")
     if args.tip is not None:
         raise _Usage("--tip chooses a branch of a URDF robot file; Euler angles have none")
+    if args.constants is not None:
+        raise _Usage("--constants is for a robot's lengths; Euler angles have none")
     intrinsic = not args.extrinsic
     if args.format in ("python", "c") and frame == "both":
         raise _Usage("--frame both is for documents; code is written for one of space or body")
@@ -225,6 +245,7 @@ def _derive_euler(args) -> int:
 
 
 def _cmd_derive(args) -> int:
+    from .model.form import form_line
     from .report.lecture_documents import robot_derivation
 
     _check_document_options(args)
@@ -249,25 +270,26 @@ def _cmd_derive(args) -> int:
             raise _Usage(f"parallel mechanisms are derived as --format text or latex, not {args.format}")
         if args.frame is not None:
             raise _Usage("--frame is for serial robots and Euler angles, not parallel mechanisms")
+        if args.constants is not None:
+            raise _Usage("--constants is for serial robots, not parallel mechanisms")
+        if args.tool is not None:
+            raise _Usage("--tool appends a tool frame to a serial robot, not a parallel mechanism")
         output = _output(args.output, f"{_ident(mech.name)}_{what}", args.format, source)
         if args.steps:
             raise _Usage("--steps shows the propagation steps of a serial robot or the Euler-angle steps; "
                          "a closed mechanism's document has no steps")
         _emit(mech.to_derivation(what), args.format, output, args)
         return 0
-    chain = mech
+    chain = mech if args.tool is None else _with_tool(mech, args.tool)
     what = args.what or "velocities"
     if what not in _SERIAL_WHAT:
         raise _Usage(f"for a serial robot --what is velocities, jacobian, singularities, statics or fk, not {what!r}")
     frame = None
     if args.frame is not None:
-        try:
-            frame = int(args.frame)
-        except ValueError:
-            raise _Usage(f"--frame for a robot is a frame number, not {args.frame!r}") from None
-        chain.check_index(frame)
+        frame = _robot_frame(chain, args.frame)
     show = args.progress or sys.stderr.isatty()
     progress = _Progress(f"deriving {chain.name}", show)
+    progress.note(form_line(chain, what, args.form))
     if args.format in ("python", "c"):
         _emit_code(chain, what, frame, args.format, args.output, progress, source, args.form)
         _report_snapped(chain, source)
@@ -275,10 +297,36 @@ def _cmd_derive(args) -> int:
     output = _output(args.output, f"{_ident(chain.name)}_{what}", args.format, source)
     if args.steps and what != "velocities":
         raise _Usage(f"--steps shows each propagation step (eqs. 13-16): it is for --what velocities, not {what}")
-    _emit(robot_derivation(chain, what, frame, progress=progress, steps=args.steps, form=args.form), args.format,
-          output, args)
+    _emit(robot_derivation(chain, what, frame, progress=progress, steps=args.steps, form=args.form,
+                           constants=args.constants or "auto", digits=args.digits or 6), args.format, output, args)
     _report_snapped(chain, source)
     return 0
+
+
+def _with_tool(chain, text: str):
+    """``--tool "x y z [roll pitch yaw]"``: :func:`symkin.io.robot_file.tool_argument`, a usage error if bad."""
+    from .io.robot_file import RobotFileError, tool_argument
+
+    try:
+        return chain.with_tool(*tool_argument(text))
+    except RobotFileError as exc:
+        raise _Usage(str(exc)) from None
+
+
+def _robot_frame(chain, text: str) -> int:
+    """``--frame`` of a serial robot: a frame number (``3``, ``-1``), else a frame's (link's) name (``tool0``)."""
+    try:
+        number = int(text)
+    except ValueError:
+        number = None
+    if number is not None:
+        return chain.check_index(number)   # out of range: an error of the robot, as before
+    from .errors import FrameIndexError
+
+    try:
+        return chain.check_index(text)
+    except FrameIndexError as exc:   # a joint's name, an unknown name: the command was misused
+        raise _Usage(f"--frame: {exc}") from None
 
 
 def _robot(target: str, tip: str | None, snap: bool = True):
@@ -419,21 +467,20 @@ def _write_or_print(text, output):
     sys.stderr.write(printable(f"symkin: wrote {output}") + "\n")
 
 
+def _summary(fn) -> str:
+    """A catalogue entry's description: its docstring's first paragraph, as plain text (no RST markup)."""
+    return rst_to_text(" ".join((fn.__doc__ or "").strip().split("\n\n")[0].split()))
+
+
 def _cmd_robots(args) -> int:
     from .robots.serial import CATALOGUE
 
     from .parallel.catalogue import CATALOGUE as CLOSED
 
-    rows = []
-    for name, fn in sorted(CATALOGUE.items()):
-        chain = fn()
-        kinds = "".join(k if k != "fixed" else "" for k in chain.kinds)
-        rows.append((name, kinds, (fn.__doc__ or "").strip().splitlines()[0]))
-    for name, fn in sorted(CLOSED.items()):
-        rows.append((name, "closed", (fn.__doc__ or "").strip().splitlines()[0]))
-    width = max(8, *(len(k) for _, k, _ in rows))
-    for name, kinds, first in rows:
-        sys.stdout.write(f"{name:16s} {kinds:{width}s} {first}\n")
+    rows = [(name, "".join(k for k in fn().kinds if k != "fixed"), _summary(fn))
+            for name, fn in sorted(CATALOGUE.items())]
+    rows += [(name, "closed", _summary(fn)) for name, fn in sorted(CLOSED.items())]
+    sys.stdout.write(printable(table_text(rows, text_columns())) + "\n")   # descriptions wrapped to the terminal
     return 0
 
 
@@ -482,7 +529,8 @@ def _parser() -> argparse.ArgumentParser:
                                         "constraints", "all"),
                      help="serial robots: velocities (default), jacobian, singularities, statics, fk; "
                           "parallel mechanisms: jacobian (default), constraints, singularities, all")
-    der.add_argument("--frame", help="robot: frame number to describe the last frame's velocity in; "
+    der.add_argument("--frame", help="robot: frame number or link name (URDF: tool0) to describe the last "
+                                     "frame's velocity in; "
                                      "euler: space or body")
     der.add_argument("--tip", metavar="LINK", help="URDF robot file with branches: the link the chain ends at")
     der.add_argument("--extrinsic", action="store_true", help="Euler angles about fixed axes")
@@ -492,7 +540,10 @@ def _parser() -> argparse.ArgumentParser:
     der.add_argument("-o", "--output", metavar="FILE",
                      help="write to FILE (c: FILE.c and FILE.h) instead of standard output; "
                           "DIR/: a file named after the robot in DIR; never the robot file read")
-    der.add_argument("--progress", action="store_true", help="show progress even when stderr is not a terminal")
+    der.add_argument("--progress", action="store_true", help="show progress and the form taken, even off a terminal")
+    der.add_argument("--tool", metavar="'X Y Z [R P Y]'",
+                     help="append a tool frame {Tool} to a serial robot (catalogue, TOML, URDF) at X Y Z of the "
+                          "last frame, rotated by roll pitch yaw (radians) if given")
     doc = der.add_argument_group("documents (--format text or latex)")
     der.add_argument("--no-snap", action="store_true",
                      help="URDF: read decimal angles as written (by default values within 1e-4 rad of a "
@@ -500,6 +551,11 @@ def _parser() -> argparse.ArgumentParser:
     der.add_argument("--form", choices=("auto", "closed", "program"), default="auto",
                      help="closed forms, or the program form (named intermediates link by link, linear in the "
                           "number of axes); auto: the program form from 9 joints on")
+    doc.add_argument("--constants", choices=("auto", "named", "decimal", "exact"),
+                     help="a robot's constant lengths: named l_1, l_2, ... with their values in a table, "
+                          "decimals (--digits significant digits, default 6), or exact as the robot has them; "
+                          "auto (default): named for a URDF robot, exact otherwise")
+    doc.add_argument("--digits", type=int, metavar="N", help="significant digits of --constants decimal (default 6)")
     doc.add_argument("--steps", action="store_true",
                      help="show the steps: Euler angles R, R_dot, the skew matrix, omega (eqs. 3-8); robots: "
                           "each propagation step with its rotation and origin (eqs. 13-16, --what velocities)")
@@ -508,6 +564,9 @@ def _parser() -> argparse.ArgumentParser:
     doc.add_argument("--landscape", action="store_true", help="A4 landscape (default: A4 portrait)")
     doc.add_argument("--fragment", action="store_true",
                      help="LaTeX body only (no preamble), to \\input into your own document with amsmath")
+    doc.add_argument("--columns", metavar="N", type=int,
+                     help="text: wrap lines to N columns (default: $COLUMNS, else the terminal's width, else 80; "
+                          "0: no wrapping)")
     doc.add_argument("--width", metavar="PT",
                      help="text width in pt to fit equations to (default: the page's; a fragment: 345)")
     der.set_defaults(func=_cmd_derive)

@@ -24,8 +24,9 @@ def test_demo_prints_eq6_and_eq8_text_and_latex():
 def test_derive_without_robot_is_the_planar_3r():
     p = run("derive")
     assert p.returncode == 0, p.stderr
-    assert "planar-3r: link velocities" in p.stdout
-    assert "^0 V_Tool = [-l_1*sin(theta_1)*theta_1_dot - l_2*(theta_1_dot + theta_2_dot)*sin(theta_1 + theta_2)" in p.stdout
+    assert "Planar 3R manipulator: link velocities" in p.stdout
+    text = " ".join(p.stdout.split())   # wrapped to 80 columns (not a terminal), at spaces
+    assert "^0 V_Tool = [-l_1*sin(theta_1)*theta_1_dot - l_2*(theta_1_dot + theta_2_dot)*sin(theta_1 + theta_2)" in text
 
 
 @pytest.mark.parametrize("frame", ["space", "body"])
@@ -163,7 +164,7 @@ def test_derive_singularities_of_a_redundant_arm(tmp_path):
     path.write_text('name = "planar-4r"\nvariables = ["q_1", "q_2", "q_3", "q_4"]\n'
                     '[[rows]]\ntheta = "q_1"\n[[rows]]\na = 1\ntheta = "q_2"\n[[rows]]\na = 1\ntheta = "q_3"\n'
                     '[[rows]]\na = 1\ntheta = "q_4"\n[[rows]]\na = 1\n')
-    p = run("derive", str(path), "--what", "singularities")
+    p = run("derive", str(path), "--what", "singularities", "--columns", "0")   # sentences on one line
     assert p.returncode == 0, p.stderr
     assert "maximal 3x3 minors of the planar rows" in p.stdout
     assert "sin(q_2) = 0  (q_2 = 0, pi) and sin(q_3) = 0  (q_3 = 0, pi)  [rank 2 of 3]" in p.stdout

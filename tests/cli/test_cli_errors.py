@@ -72,7 +72,8 @@ def test_tip_chooses_the_branch(branched):
     left = run("derive", branched, "--tip", "left", "--what", "fk")
     assert left.returncode == 0, left.stderr
     assert "theta_2" in left.stdout and "d_2" not in left.stdout
-    right = run("derive", branched, "--tip", "right", "--what", "fk")
+    right = run("derive", branched, "--tip", "right", "--what", "fk", "--columns", "0",   # [T] on one line,
+                "--constants", "exact")       # in the numbers from_urdf reads (not named l_k)
     assert right.returncode == 0, right.stderr
     assert "d_2" in right.stdout and "theta_2" not in right.stdout
     # the chain that --tip chose is the one the Python API builds with tip=
@@ -300,7 +301,7 @@ def _config():
 @pytest.mark.parametrize("what,line", [("fk", "^0_Tool [T] = "), ("jacobian", "^0 [J] = "),
                                        ("velocities", "^Tool V_Tool = ")])
 def test_text_format_values(what, line):
-    p = run("derive", "planar-2r", "--what", what)
+    p = run("derive", "planar-2r", "--what", what, "--columns", "0")   # each equation on one line
     assert p.returncode == 0, p.stderr
     rhs = [l for l in p.stdout.splitlines() if l.startswith(line)][0][len(line):].split("   (")[0]
     _, _, values = _config()
