@@ -78,7 +78,10 @@ def document_chain(chain, constants: str = "auto", digits: int = 6):
         values are listed in the document); ``"decimal"``: the named chain,
         with ``{l_k: value}`` (and the chain's own published parameters) as
         decimals to put into every expression; ``"exact"``: the chain as
-        it is; ``"auto"``: ``"named"`` for a URDF robot, ``"exact"`` otherwise.
+        it is; ``"auto"``: ``"named"`` for a URDF robot, ``"exact"`` otherwise
+        -- but a URDF robot with a decimal constant rotation (an angle not
+        snapped) keeps its numbers, shown as decimals (``{}``): names for
+        its lengths would multiply the cost of its closed forms.
     digits : int
         Significant digits of the decimals (1 to 15).
 
@@ -105,11 +108,20 @@ def document_chain(chain, constants: str = "auto", digits: int = 6):
         raise InputError(f"digits is the number of significant digits of the decimals, 1 to 15, not {digits!r}")
     if constants == "exact" or constants == "auto" and not is_urdf(chain):
         return chain, None
+    if constants == "auto" and _inexact_rotations(chain):
+        # unsnapped decimal angles: symbols for the lengths would multiply the closed form's cost (a 6-axis
+        # URDF's singular set: 86 s named against 15 s in numbers), so the numbers stay, shown as decimals
+        return chain, {}
     named = name_constants(chain)
     if constants != "decimal":
         return named, None
     return named, {k: _decimal(v, digits) for k, v in named.parameters.items()
                    if isinstance(k, sp.Symbol) and sp.sympify(v).is_number}
+
+
+def _inexact_rotations(chain) -> bool:
+    """Whether a constant rotation of ``chain`` holds a decimal (an angle the URDF reader did not snap)."""
+    return any(M[:3, :3].atoms(sp.Float) for step in chain.steps for M in (step.pre, step.post))
 
 
 def _decimal(v, digits):
@@ -135,6 +147,11 @@ class _Substituted:
         if isinstance(v, tuple):   # (variable, roots) of a solved condition: nested
             return tuple(self._put(x) for x in v)
         return v
+
+
+#: A rational whose denominator is larger than this is shown as a decimal by :class:`DecimalDerivation`
+#: (1229/10000 is 0.1229; 1/2 and 3/4 stay).
+LONG_DENOMINATOR = 1000
 
 
 class DecimalDerivation(Derivation):
@@ -165,6 +182,9 @@ class DecimalDerivation(Derivation):
     def _put(self, x):
         if isinstance(x, (sp.Basic, sp.MatrixBase)):
             x = x.xreplace(self.values)
+            # a URDF's decimals read as exact rationals (1229/10000) are shown as decimals too
+            long = {r: sp.Float(r, self.digits) for r in x.atoms(sp.Rational) if r.q > LONG_DENOMINATOR}
+            x = x.xreplace(long) if long else x
             return x.xreplace({f: sp.Float(f, self.digits) for f in x.atoms(sp.Float)})
         if isinstance(x, (list, tuple)):
             return [self._put(p) for p in x]

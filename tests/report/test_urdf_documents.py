@@ -249,6 +249,20 @@ def test_decimals_of_a_stated_precision():
     assert all(f._prec == sp.Float(1, 3)._prec for _, e in program.equations for f in e.atoms(sp.Float))
 
 
+def test_unsnapped_angles_keep_their_numbers_shown_as_decimals():
+    # auto: names for the lengths of a URDF with unsnapped decimal angles would multiply the closed form's
+    # cost (the 6-axis size file's singular set took 86 s named, 14 s in numbers): numbers, as decimals
+    path = DATA / "size" / "decimal_6r.urdf"
+    raw = from_urdf(path)
+    chain, numbers = document_chain(raw, "auto")
+    assert chain is raw and numbers == {}
+    doc = robot_derivation(from_urdf(TWO_JOINTS, snap=False), "fk", form="closed")
+    tex, text = doc.to_latex(), doc.to_text()
+    assert long_rationals(tex) == [] and "l_{" not in tex
+    assert "Numbers are shown as decimals rounded to 6 significant digits (lengths in metres)." in text
+    assert document_chain(from_urdf(DATA / "ur5.urdf"), "auto")[1] is None     # snapped: named, as before
+
+
 def test_a_catalogue_robot_keeps_its_document_unless_asked():
     puma = robots.puma560()
     assert robot_derivation(puma, "fk").to_latex() == robot_derivation(puma, "fk", constants="exact").to_latex()
@@ -264,6 +278,7 @@ def test_the_command_takes_constants_and_digits(tmp_path, capsys):
     assert main(["derive", str(path), "--what", "fk", "--constants", "decimal", "--digits", "4"]) == 0
     out = capsys.readouterr().out
     assert "rounded to 4 significant digits" in out and "0.1234" in out and "l_1" not in out
+    path.write_text(TWO_JOINTS.replace("0.2618", "0"))    # exact rotations: auto names the lengths
     assert main(["derive", str(path), "--what", "fk"]) == 0
     out = capsys.readouterr().out
     assert re.search(r"^l_2 +0\.1234 m ", out, re.M) and "617/5000" not in out
