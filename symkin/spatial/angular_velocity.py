@@ -213,7 +213,7 @@ def Omega_L(R, simplify: Callable | None = trig_reduce, check: bool = True) -> A
 
 
 def euler_rate_matrix(seq: str, angles: Sequence | None = None, frame: str = "space",
-                      intrinsic: bool = True) -> AngularQuantity:
+                      intrinsic: bool = True, unit: str = "radians") -> AngularQuantity:
     """The Euler-rate matrix ``E`` with ``ω = E (ȧ1, ȧ2, ȧ3)ᵀ``.
 
     Built from the factors ``R = F_1 F_2 F_3`` of :func:`symkin.euler`:
@@ -231,6 +231,9 @@ def euler_rate_matrix(seq: str, angles: Sequence | None = None, frame: str = "sp
         ``"space"`` gives ``ω^s`` (in the reference frame), ``"body"`` ``ω^b``.
     intrinsic : bool
         As in :func:`symkin.euler`.
+    unit : {"radians", "degrees"}
+        As in :func:`symkin.euler`: a constant angle larger than 2π in
+        magnitude is refused in radians; degrees are converted exactly.
 
     Returns
     -------
@@ -254,7 +257,7 @@ def euler_rate_matrix(seq: str, angles: Sequence | None = None, frame: str = "sp
     """
     if angles is None:
         angles = coordinates("phi_1:4")
-    factors = euler_factors(seq, angles, intrinsic)
+    factors = euler_factors(seq, angles, intrinsic, unit=unit)
     if frame not in ("space", "body"):
         raise InputError(f"frame must be 'space' or 'body', not {frame!r}")
     angles = tuple(angles)

@@ -290,3 +290,11 @@ def test_euler_in_degrees_agrees_with_scipy(seq, rng):
                         dtype=float)
         theirs = Rotation.from_euler(seq if intrinsic else seq.lower(), deg, degrees=True).as_matrix()
         np.testing.assert_allclose(ours, theirs, atol=1e-12)
+
+
+def test_the_euler_rate_matrix_takes_the_unit_its_hint_names():
+    b = symkin.coordinates("beta")[0]
+    with pytest.raises(symkin.InputError, match='unit="degrees"'):
+        symkin.euler_rate_matrix("ZYZ", (90, b, 0))
+    assert symkin.euler_rate_matrix("ZYZ", (90, b, 0), unit="degrees") == symkin.euler_rate_matrix(
+        "ZYZ", (sp.pi / 2, b, 0))
