@@ -28,7 +28,7 @@ import sympy as sp
 from ..errors import InputError, InputTypeError, SizeLimitError
 from ..core.singular_sets import SingularSet, size_refusal
 from ..model.chain_model import ChainModel
-from .tasks import MAX_MINORS, ROW_NAMES, default_task
+from .tasks import MAX_MINORS, ROW_NAMES, default_task, task_rows
 from .jacobian import Jacobian, compact_jacobian, jacobian
 from .singular_matrix import jacobian_singularities
 from .tool_tail import moving_end
@@ -50,16 +50,25 @@ def determinant(J, task=None, rows=None, gram: bool = False):
     >>> determinant(robots.planar_3r().jacobian())
     (l_1*l_2*sin(theta_2), 'det J of the planar rows (v_x, v_y, omega_z)')
     """
-    J = _as_jacobian(J)
+    J = _as_jacobian(J, task, rows)
     return J.determinant(task=task, rows=rows, gram=gram)
 
 
-def _as_jacobian(J) -> Jacobian:
+def _all_six(task, rows) -> bool:
+    """Whether ``task``/``rows`` ask for all six rows, or leave it to the default task (``None``)."""
+    if rows is not None:
+        return sorted(rows) == list(range(6))
+    return task is None or task_rows(task) == ROW_NAMES
+
+
+def _as_jacobian(J, task=None, rows=None) -> Jacobian:
     if isinstance(J, Jacobian):
         return J
     if isinstance(J, ChainModel):
         m = moving_end(J)
-        if 0 < m < J.n_frames:   # a fixed tool tail: all six rows have the wrist's determinant and minors
+        if 0 < m < J.n_frames and _all_six(task, rows):
+            # a fixed tool tail: all six rows have the wrist's determinant and minors (fewer rows keep the tool
+            # point, whose position rows differ from the wrist's)
             C = compact_jacobian(J, m)
             if C.task == ROW_NAMES:
                 return C
@@ -126,7 +135,7 @@ def singularities(J, task=None, rows=None, gram: bool = False) -> SingularSet:
     _refuse_too_many_minors(J, task, rows)
     name = f"{J.name}: " if isinstance(J, ChainModel) else ""
     try:
-        J = _as_jacobian(J)
+        J = _as_jacobian(J, task, rows)
     except SizeLimitError as exc:
         raise size_refusal(exc, name) from None
     return jacobian_singularities(J, task, rows, gram, name)

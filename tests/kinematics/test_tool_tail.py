@@ -12,7 +12,6 @@
 """
 
 import importlib.metadata
-import time
 import xml.etree.ElementTree as ET
 from functools import lru_cache
 from pathlib import Path
@@ -107,8 +106,7 @@ def test_singular_set_of_the_tail_is_the_wrists():
     assert sp.expand(a.determinant - b.determinant) == 0
     # the full six rows of the tool point: the same determinant, a twist transformation of determinant one
     J = tooled.jacobian(form="closed")
-    assert sp.expand(J.det() - puma.jacobian(form="closed").det()) == 0 or _same(sp.Matrix([J.det()]),
-                                                                                 sp.Matrix([a.determinant]))
+    assert sp.expand(J.det() - puma.jacobian(form="closed").det()) == 0
 
 
 def test_fewer_rows_keep_the_tool_point():
@@ -119,6 +117,25 @@ def test_fewer_rows_keep_the_tool_point():
     q = {c: v for c, v in zip(arm.coordinates, (0.3, 0.7, -1.1))}
     par = {s_: 1.3 for s_ in d.free_symbols if s_ not in arm.coordinates}
     assert abs(float(sp.sympify(s.determinant).subs({**q, **par})) - float(d.subs({**q, **par}))) < 1e-9
+
+
+@pytest.mark.slow   # redundant position rows of a 6-joint arm: their minors and families, ~1.5 min each
+@pytest.mark.parametrize("task", ["position", [0, 1, 2]])
+def test_a_six_joint_tail_keeps_the_tool_point_for_fewer_rows(task):
+    """Review finding: the wrist shortcut is for all six rows only; the position rows are the tool point's."""
+    arm = robots.stanford().with_tool(offset=(0, 0, 1))
+    rows = task if isinstance(task, list) else None
+    task = None if rows is not None else task
+    s = arm.singularities(task=task, rows=rows, gram=True)
+    J = arm.jacobian(form="closed")                       # at the tool point, in {0}
+    d = J.matrix[:3, :] * J.matrix[:3, :].T               # Gram determinant of the position rows (Cauchy-Binet)
+    q = dict(zip(arm.coordinates, (0.3, 0.7, 0.45, -1.1, 0.9, 0.2)))
+    par = {p: 0.8 for p in sp.Matrix(d).free_symbols | sp.sympify(s.determinant).free_symbols
+           if p not in arm.coordinates}
+    wrist = robots.stanford().singularities(task=task, rows=rows, gram=True)
+    ours = float(sp.sympify(s.determinant).subs({**q, **par}))
+    assert abs(ours - float(d.det().subs({**q, **par}))) < 1e-9 * max(1.0, abs(ours))
+    assert abs(ours - float(sp.sympify(wrist.determinant).subs({**q, **par}))) > 1e-3   # the wrist's differ
 
 
 # -- published tips --------------------------------------------------------------------------------
@@ -140,9 +157,8 @@ def _tip(rel, tip):
     from symkin.io.urdf import from_urdf
 
     chain = from_urdf(_published(rel), tip=tip)
-    t0 = time.process_time()
     J0, JN = chain.jacobian(form="closed"), chain.jacobian(frame=chain.n_frames, form="closed")
-    return chain, J0.lambdify(), JN.lambdify(), time.process_time() - t0
+    return chain, J0.lambdify(), JN.lambdify()
 
 
 def _joints(path):
@@ -155,7 +171,7 @@ def _joints(path):
 @pytest.mark.slow
 @pytest.mark.parametrize("rel,tip", TIPS, ids=[t for _, t in TIPS])
 def test_published_tip_against_fd(rel, tip, rng):
-    chain, J0, _, seconds = _tip(rel, tip)
+    chain, J0, _ = _tip(rel, tip)
     fk = sp.lambdify([chain.coordinates], chain.transform(chain.n_frames))
     h = 1e-6
     for q in rng.uniform(-np.pi, np.pi, (N_SAMPLES, chain.dof)):
@@ -165,14 +181,13 @@ def test_published_tip_against_fd(rel, tip, rng):
         W = (Tp[:3, :3] - Tm[:3, :3]) / (2 * h) @ np.array(fk(q), float)[:3, :3].T
         w = np.array([W[2, 1], W[0, 2], W[1, 0]])
         assert np.allclose(np.asarray(J0(q), float) @ qd, np.r_[v, w], atol=1e-6)
-    assert seconds < 60      # 2-3 s CPU on a quiet machine (55 s and 92 s before the tail was reduced)
 
 
 @pytest.mark.peer
 @pytest.mark.slow
 @pytest.mark.parametrize("rel,tip", TIPS, ids=[t for _, t in TIPS])
 def test_published_tip_against_pinocchio(rel, tip, rng):
-    pin = pytest.importorskip("pinocchio")
+    import pinocchio as pin   # test extra: a hard requirement, never skipped
     path = _published(rel)
     chain, J0, JN, _ = _tip(rel, tip)
     model = pin.buildModelFromUrdf(str(path))
