@@ -88,8 +88,8 @@ def with_tool(chain, rotation=None, offset=None, name: str = "Tool"):
     R = sp.ImmutableMatrix.eye(3) if rotation is None else check_rotation(rotation, "the tool's rotation")
     p = sp.ImmutableMatrix.zeros(3, 1) if offset is None else as_vector3(offset, "the tool's offset")
     for i, e in enumerate(p):
-        if e.is_number and not e.free_symbols and not math.isfinite(complex(e).real):
-            raise InputError(f"the tool's offset component {'xyz'[i]} is {e}: give a finite number")
+        if e.is_number and not e.free_symbols and (e.is_real is False or not math.isfinite(complex(e).real)):
+            raise InputError(f"the tool's offset component {'xyz'[i]} is {e}: give a finite real number")
     step = Step(Fixed(), pre=transform(R, p), name=name)
     # a frame already called so (the catalogue's DH tool row "Tool") gives its name up: {Tool} is the new one
     steps = tuple(replace(s, name=None) if s.name == name else s for s in chain.steps)

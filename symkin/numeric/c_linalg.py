@@ -37,7 +37,7 @@ import sys
 
 import numpy as np
 
-from ..errors import CompileError, InputError, ShapeError
+from ..errors import CompileError, InputError, InputTypeError, ShapeError, SingularConfigurationError
 from .c_build import C_FLAGS, load_extension
 
 __all__ = ["MAX_ROWS", "damped_least_squares", "prepare_dls", "dls_source"]
@@ -235,9 +235,15 @@ def damped_least_squares(J, V, damping: float, backend: str = "numpy"):
     if backend not in _BACKENDS:
         raise InputError(f"unknown backend {backend!r}; expected 'numpy', 'c' or 'c-or-numpy'")
     if not (J.__class__ is np.ndarray and J.dtype is _F64):
-        J = np.asarray(J, dtype=float)
+        J = np.asarray(J)
+        if J.dtype.kind not in "biuf":
+            raise InputTypeError(f"J must hold real numbers, not {J.dtype} values")
+        J = J.astype(float, copy=False)
     if not (V.__class__ is np.ndarray and V.dtype is _F64):
-        V = np.asarray(V, dtype=float)
+        V = np.asarray(V)
+        if V.dtype.kind not in "biuf":
+            raise InputTypeError(f"V must hold real numbers, not {V.dtype} values")
+        V = V.astype(float, copy=False)
     if J.ndim < 2 or V.ndim < 1 or V.shape[-1] != J.shape[-2]:
         raise ShapeError(f"J must have shape (..., m, n) and V (..., m), got {J.shape} and {V.shape}")
     m, n = J.shape[-2:]
@@ -263,6 +269,12 @@ def damped_least_squares(J, V, damping: float, backend: str = "numpy"):
                 V = np.ascontiguousarray(V)
             out = np.empty(S + (n,))
             mod.dls(J, V, out, out.size // n, m, n, lam2)
+            if not np.isfinite(out).all():   # Cholesky broke down: lambda^2 below the rounding of J J^T
+                bad = int(np.count_nonzero(~np.isfinite(out).all(axis=-1)))
+                raise SingularConfigurationError(
+                    f"J J^T + damping^2 I is not positive definite in floating point at {bad} configuration(s): "
+                    f"damping {damping!r} is below the rounding of J J^T at a singular J (or J holds a non-finite "
+                    "number); use a larger damping")
             return out
     try:
         np.broadcast_shapes(J.shape[:-2], V.shape[:-1])

@@ -51,6 +51,7 @@ def test_with_tool_appends_a_fixed_frame():
     (None, (1, 2), "Tool", ShapeError, "tool's offset"),
     (None, "0 0 1", "Tool", ShapeError, "tool's offset"),
     (None, (0, float("nan"), 0), "Tool", InputError, "component y"),
+    (None, (sp.I, 0, 0), "Tool", InputError, "component x is I: give a finite real"),
     (None, None, "", InputTypeError, "name"),
     (None, None, 3, InputTypeError, "name"),
 ])

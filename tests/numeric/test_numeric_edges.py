@@ -17,7 +17,7 @@ import pytest
 import sympy as sp
 
 import symkin
-from symkin import InputError, ShapeError, robots
+from symkin import InputError, InputTypeError, ShapeError, SingularConfigurationError, robots
 from symkin.kinematics import inverse as inverse_module
 from symkin.numeric import c_available
 from symkin.numeric import c_linalg
@@ -306,3 +306,21 @@ def test_sweep_of_a_matrix_function_without_measure_says_what_measure_must_be():
         sweep(J, grid, measure=lambda M, q: "x", chunk=100)
     r = sweep(J, grid, measure=lambda M, q: np.abs(np.linalg.det(M[..., :2, :]))[:, None], chunk=100)
     assert r.count == 729 and r.max == pytest.approx(1.0, abs=1e-2)   # a (k, 1) column is one number each
+
+
+@compiles
+def test_dls_too_small_a_damping_at_a_singular_jacobian_is_an_error_not_nan(rng):
+    # review finding: the C Cholesky took sqrt of a rounding-negative pivot and returned NaN silently
+    A = rng.normal(size=(2000, 6, 3)) @ rng.normal(size=(2000, 3, 7))      # rank 3 of 6
+    V = rng.normal(size=(2000, 6))
+    with pytest.raises(SingularConfigurationError, match="larger damping"):
+        c_linalg.damped_least_squares(A, V, 1e-9, backend="c")
+    q = c_linalg.damped_least_squares(A, V, 1e-2, backend="c")
+    assert np.isfinite(q).all()
+
+
+def test_dls_refuses_complex_input():
+    with pytest.raises(InputTypeError, match="real numbers"):
+        c_linalg.damped_least_squares(np.eye(6, 7) * 1j, np.ones(6), 0.1, backend="numpy")
+    with pytest.raises(InputTypeError, match="real numbers"):
+        c_linalg.damped_least_squares(np.eye(6, 7), np.ones(6) * 1j, 0.1, backend="numpy")
