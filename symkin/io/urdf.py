@@ -345,8 +345,8 @@ def _mimic(j, jn, joints, snapper):
         raise RobotFileError(f"joint {_show(jn)} mimics itself")
     if src not in joints:
         raise RobotFileError(f"joint {_show(jn)} mimics joint {_show(src)}, which is not defined")
-    if _MOVING.get(_kind(j, jn)) is None:
-        raise RobotFileError(f"joint {_show(jn)} is fixed but has a <mimic>")
+    if _MOVING.get(_kind(j, jn)) is None:   # a fixed joint does not move: its <mimic> has no effect (as in
+        return None                         # urdfdom and Pinocchio; Talos' gripper has such joints)
     if _MOVING.get(_kind(joints[src], src)) is None:
         raise RobotFileError(f"joint {_show(jn)} mimics the fixed joint {_show(src)}")
     if joints[src].find("mimic") is not None:

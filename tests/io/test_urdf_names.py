@@ -267,3 +267,16 @@ def test_a_frame_by_name_is_one_store_entry_with_its_index():
     task = ("v_x", "v_y", "omega_z")
     assert arm.inverse_jacobian(frame="shoulder_link", task=task) is arm.inverse_jacobian(frame=2, task=task)
     assert arm.jacobian(frame="tool0") is arm.jacobian(frame=5) is arm.jacobian(frame=-1)
+
+
+def test_a_fixed_joint_with_a_mimic_is_a_fixed_frame():
+    # Talos' gripper (example-robot-data) has fixed joints carrying <mimic>: they were refused, now they are
+    # the fixed frames they are, as urdfdom and Pinocchio read them
+    text = """<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+      <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+      <joint name="f" type="fixed"><parent link="b"/><child link="c"/><origin xyz="0.1 0 0"/>
+        <mimic joint="j" multiplier="2"/></joint></robot>"""
+    chain = from_urdf(text)
+    assert chain.kinds == ("R", "fixed") and chain.dof == 1
+    assert chain.transform("c") == chain.transform(1) * sp.ImmutableMatrix(
+        [[1, 0, 0, sp.Rational(1, 10)], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])

@@ -22,7 +22,7 @@ import sympy as sp
 from symkin import RobotFileError
 from symkin.io.urdf import from_urdf
 
-pin = pytest.importorskip("pinocchio")
+import pinocchio as pin   # test extra: a hard requirement, never skipped
 
 pytestmark = [pytest.mark.peer, pytest.mark.slow]
 
@@ -94,13 +94,14 @@ def _check_names(chain, model):
 def test_every_published_chain_numbers_its_coordinates_in_pinocchios_order(rel):
     path = FILES[rel]
     leaves = _leaves(path)
-    if not leaves:   # ur3.urdf is an empty <robot>, quadrotor_base a single link
+    if not leaves:   # ur3.urdf is an empty <robot>, quadrotor_base a single link: nothing else may have none
+        assert rel.split("/")[-1] in {"ur3.urdf", "quadrotor_base.urdf"}, rel
         return
     model, read = _model(str(path)), 0
     for leaf in leaves:
         try:
             chain = from_urdf(path, tip=leaf)
-        except RobotFileError as exc:   # Talos' fixed joints with <mimic>, a mimic of an undefined joint
+        except RobotFileError as exc:   # a mimic of an undefined joint, a second root link
             assert "mimic" in str(exc) or "root link" in str(exc), (leaf, exc)
             continue
         read += 1
