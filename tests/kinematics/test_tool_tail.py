@@ -189,7 +189,7 @@ def test_published_tip_against_fd(rel, tip, rng):
 def test_published_tip_against_pinocchio(rel, tip, rng):
     import pinocchio as pin   # test extra: a hard requirement, never skipped
     path = _published(rel)
-    chain, J0, JN, _ = _tip(rel, tip)
+    chain, J0, JN = _tip(rel, tip)
     model = pin.buildModelFromUrdf(str(path))
     data = model.createData()
     names = [jn for jn in chain_path(_joints(path), tip) if _joints(path)[jn]["type"] != "fixed"]
