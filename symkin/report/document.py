@@ -52,11 +52,27 @@ MAX_DOCUMENT_OPS = 120_000
 #: for ``*`` or ``[<dimension>]``, so a row can begin with anything.
 _ROW_BREAK = " \\\\" + r"\relax" + "\n"
 
-__all__ = ["Derivation", "Tex", "PAGE_WIDTHS"]
+__all__ = ["Derivation", "Tex", "PAGE_WIDTHS", "comma_parts"]
 
 #: Text widths in pt of the standalone documents (A4, 2 cm margins) and of a fragment
 #: (the ``article`` class's default text width at 10 pt, the narrowest common one).
 PAGE_WIDTHS = {"portrait": 483.7, "landscape": 731.3, "fragment": 345.0}
+
+
+def comma_parts(items) -> list:
+    """``items`` as the parts of a :meth:`Derivation.paragraph`, separated by ``", "`` (math stays math).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin.report.document import comma_parts
+    >>> comma_parts(sp.symbols("a b c"))
+    [a, ', ', b, ', ', c]
+    """
+    out = []
+    for k, e in enumerate(items):
+        out += ([", "] if k else []) + [e]
+    return out
 
 
 class Tex:

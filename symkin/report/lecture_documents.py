@@ -19,7 +19,7 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from .document import Derivation, Tex
+from .document import Derivation, Tex, comma_parts
 from .markdown import escape_markdown, inline_math
 from .urdf_documents import DecimalDerivation, document_chain, is_urdf, joints_section
 from ..core.latex import LectureLatexPrinter, escape_math, escape_text, quantity
@@ -224,7 +224,7 @@ def robot_derivation(chain, what: str = "velocities", frame: int | None = None,
     pr = LectureLatexPrinter()
     if not is_urdf(source):
         doc.heading("Denavit-Hartenberg parameters")
-        doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *_commas(list(chain.coordinates)), "."])
+        doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *comma_parts(list(chain.coordinates)), "."])
         shown = chain if numbers is None else chain.subs(numbers)  # the table in the numbers of the equations
         doc.paragraph(dh_table_latex(shown), latex=True, plain=dh_table_text(shown), markdown=dh_table_markdown(shown))
     joints_section(doc, source, chain, numbers, digits, constants)  # a URDF's joints as written; named constants' values
@@ -370,7 +370,7 @@ def _jacobian_sections(doc, chain, what, frame):
             doc.equation(r"\det[J]", d)
         if sing.dropped:
             doc.paragraph(["Factors that never vanish (dropped): ",
-                           *_commas(list(sing.dropped)), "."])
+                           *comma_parts(list(sing.dropped)), "."])
         condition_sections(doc, chain, sing)  # design and configurations apart, named from the geometry
         return
     f, n = tip_wrench(chain)  # f_x ... n_z, unless the robot has parameters of those names
@@ -418,12 +418,6 @@ def _math_words(text):
     out.append(text[k:])
     return out
 
-
-def _commas(exprs):
-    out = []
-    for k, e in enumerate(exprs):
-        out += ([", "] if k else []) + [e]
-    return out
 
 
 def _ref(chain, i, which):

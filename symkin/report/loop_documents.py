@@ -35,7 +35,7 @@ def derivation(mech, what: str = "jacobian"):
     ``"jacobian"`` (``J_x``, ``J_θ`` after elimination), ``"singularities"``
     (determinants and types I–III) or ``"all"``.
     """
-    from .document import Derivation, Tex
+    from .document import Derivation, Tex, comma_parts
 
     if what not in WHAT:
         raise InputError(f"what must be one of {', '.join(WHAT)}, not {what!r}")
@@ -46,8 +46,8 @@ def derivation(mech, what: str = "jacobian"):
     xname = r"\mathbf{t}" if mech.twist is not None else r"\mathbf{x}"
     if what in ("constraints", "all"):
         doc.heading("Loop-closure equations")
-        doc.paragraph(["Actuated: ", *_names(mech.actuated), "; passive: ", *(_names(mech.passive) or ["none"]),
-                       "; output: ", *_names(mech.output), "."])
+        doc.paragraph(["Actuated: ", *comma_parts(mech.actuated), "; passive: ",
+                       *(comma_parts(mech.passive) or ["none"]), "; output: ", *comma_parts(mech.output), "."])
         doc.equation(r"\mathbf{F}(\theta, \phi, \mathbf{x})", mech.equations, note=Tex("= 0", "= 0"))
         doc.equation(r"\partial \mathbf{F} / \partial " + xname, Jx)
         doc.equation(r"\partial \mathbf{F} / \partial \theta", Jt)
@@ -87,10 +87,3 @@ def derivation(mech, what: str = "jacobian"):
                 doc.condition(c, numbered=c is t.conditions[0], text=False)
     return doc
 
-
-def _names(symbols):
-    """Symbols as comma-separated math parts."""
-    out = []
-    for k, q in enumerate(symbols):
-        out += ([", "] if k else []) + [q]
-    return out

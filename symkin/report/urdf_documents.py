@@ -42,7 +42,7 @@ from decimal import Decimal
 
 import sympy as sp
 
-from .document import Derivation, Tex
+from .document import Derivation, Tex, comma_parts
 from .markdown import escape_markdown, inline_math
 from .tex_width import text_width
 from ..core.latex import LectureLatexPrinter, escape_text
@@ -453,7 +453,7 @@ def joints_section(doc, source, chain, numbers, digits: int = 6, constants: str 
     urdf = is_urdf(source)
     if urdf:
         doc.heading("Joints, as the URDF gives them")
-        doc.paragraph(["Joint variables: ", *_commas(list(chain.coordinates)),
+        doc.paragraph(["Joint variables: ", *comma_parts(list(chain.coordinates)),
                        ". Each joint's frame is placed in its parent's by the joint's origin (xyz in metres, "
                        "roll, pitch and yaw in radians, ",
                        Tex(r"[R] = R_{z}(\mathrm{yaw})\,R_{y}(\mathrm{pitch})\,R_{x}(\mathrm{roll})",
@@ -470,17 +470,11 @@ def joints_section(doc, source, chain, numbers, digits: int = 6, constants: str 
     elif rows:
         doc.heading("Parameters")
         doc.paragraph(["The constant lengths of the joints' origins are written as ",
-                       *_commas([r[0] for r in rows]),
+                       *comma_parts([r[0] for r in rows]),
                        " (equal lengths share a name; a sign in an origin stays in the expressions), with the values:"
                        if urdf else " with the values:"])
         doc.paragraph(parameter_table_latex(source, chain), latex=True, plain=parameter_table_text(source, chain),
                       markdown=parameter_table_markdown(source, chain))
     return urdf
 
-
-def _commas(exprs):
-    out = []
-    for k, e in enumerate(exprs):
-        out += ([", "] if k else []) + [e]
-    return out
 
