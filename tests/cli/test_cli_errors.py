@@ -105,8 +105,8 @@ def test_euler_refuses_what_it_does_not_derive(what):
 
 
 def _euler_omega(seq, frame, intrinsic):
-    from symkin.cli import _euler_result
-    angles, omega, _, _ = _euler_result(seq, frame, intrinsic)
+    from symkin.cli.commands import euler_result
+    angles, omega, _, _ = euler_result(seq, frame, intrinsic)
     return symkin.lambdify([angles, dot(angles)], omega)
 
 

@@ -64,8 +64,8 @@ def test_a_robot_path_with_a_newline_is_read_as_a_path(tmp_path):
     path.write_text('name = "from the file"\nvariables = ["q_1"]\n[[rows]]\ntheta = "q_1"\n')
     chain = load(str(path))  # before: the path's own text was parsed as TOML
     assert chain.name == "from the file"
-    from symkin.cli import _load
-    assert _load(str(path), None).name == "from the file"
+    from symkin.cli.robot_args import load as cli_load
+    assert cli_load(str(path), None).name == "from the file"
 
 
 URDF = """<?xml version="1.0"?>
