@@ -138,7 +138,22 @@ class Singularity:
 
     @property
     def is_design(self) -> bool:
-        """Whether the factor has no joint variable: a condition on the design (``a_2 = 0``), singular everywhere."""
+        """Whether the factor has no joint variable: a condition on the design (``a_2 = 0``), singular everywhere.
+
+        Joint variables are :class:`~symkin.core.coordinates.Coordinate`
+        symbols (:func:`symkin.core.condition_roots.joint_variables`); any
+        other symbol is a constant parameter of the design.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symkin import coordinates
+        >>> from symkin.core.singular_sets import Singularity
+        >>> t5, = coordinates("theta_5")
+        >>> a2 = sp.Symbol("a_2")
+        >>> Singularity(a2, 1, (a2,)).is_design, Singularity(sp.sin(t5), 1, (t5,)).is_design
+        (True, False)
+        """
         from .condition_roots import joint_variables
 
         return not joint_variables(self.factor)
@@ -149,6 +164,21 @@ class Singularity:
 
         ``a_3 s_3 + d_4 c_3`` gives ``(θ_3, (atan2(−d_4, a_3), atan2(−d_4, a_3) + π))``; see
         :func:`symkin.core.condition_roots.condition_roots`.
+
+        ``roots`` is a tuple (angles in ``(-π, π]``); ``None`` for a design
+        condition or a factor in several joint variables.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symkin import coordinates
+        >>> from symkin.core.singular_sets import Singularity
+        >>> t2, t3 = coordinates("theta_2 theta_3")
+        >>> a3, d4 = sp.symbols("a_3 d_4", positive=True)
+        >>> Singularity(a3 * sp.sin(t3) + d4 * sp.cos(t3), 1, (t3, a3, d4)).solution
+        (theta_3, (atan2(-d_4, a_3), atan2(-d_4, a_3) + pi))
+        >>> Singularity(sp.sin(t2 + t3), 1, (t2, t3)).solution is None
+        True
         """
         from .condition_roots import condition_roots
 

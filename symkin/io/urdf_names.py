@@ -95,7 +95,37 @@ def joint_symbol_name(joint: str) -> str:
 
 
 class Numbering:
-    """Hands out the chain's coordinates in order, numbered or named after joints, checking the names."""
+    """Hands out the chain's coordinates in order, numbered or named after joints, checking the names.
+
+    Parameters
+    ----------
+    naming : {"numbered", "joints"}
+        How coordinates are named (module docstring; :data:`NAMINGS`).
+
+    Attributes
+    ----------
+    naming : str
+    count : int
+        How many coordinates were handed out.
+    owner : dict
+        Coordinate name → joint name, for ``naming="joints"``.
+
+    Raises
+    ------
+    RobotFileError
+        For a ``naming`` not in :data:`NAMINGS`.
+
+    Examples
+    --------
+    >>> from symkin.io.urdf_names import Numbering
+    >>> numbers = Numbering("numbered")
+    >>> numbers.coordinate("R", "shoulder"), numbers.coordinate("P", "slide"), numbers.count
+    (theta_1, d_2, 2)
+    >>> Numbering("names")
+    Traceback (most recent call last):
+    ...
+    symkin.RobotFileError: naming must be 'numbered' or 'joints', not 'names'
+    """
 
     def __init__(self, naming):
         if naming not in NAMINGS:
@@ -103,7 +133,37 @@ class Numbering:
         self.naming, self.count, self.owner = naming, 0, {}
 
     def coordinate(self, kind: str, joint: str) -> Coordinate:
-        """The next coordinate: of a revolute (``"R"``) or prismatic (``"P"``) joint named ``joint``."""
+        """The next coordinate: of a revolute (``"R"``) or prismatic (``"P"``) joint named ``joint``.
+
+        Parameters
+        ----------
+        kind : {"R", "P"}
+            The joint's type (``theta_i`` or ``d_i`` when numbered).
+        joint : str
+            The URDF joint's name (the coordinate's name when ``naming="joints"``).
+
+        Returns
+        -------
+        Coordinate
+
+        Raises
+        ------
+        RobotFileError
+            With ``naming="joints"``: the name cannot name a coordinate
+            (:func:`joint_symbol_name`), two joints give the same coordinate,
+            or one coordinate would be the name of another's rate.
+
+        Examples
+        --------
+        >>> from symkin.io.urdf_names import Numbering
+        >>> named = Numbering("joints")
+        >>> named.coordinate("R", "shoulder_pan_joint"), named.coordinate("R", "elbow")
+        (q_shoulder_pan_joint, q_elbow)
+        >>> named.coordinate("R", "shoulder-pan-joint")
+        Traceback (most recent call last):
+        ...
+        symkin.RobotFileError: joints 'shoulder_pan_joint' and 'shoulder-pan-joint' both give the coordinate q_shoulder_pan_joint with naming='joints' (use naming='numbered', or rename one)
+        """
         self.count += 1
         if self.naming == "numbered":
             return Coordinate(f"{'theta' if kind == 'R' else 'd'}_{self.count}")

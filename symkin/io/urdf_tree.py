@@ -1,4 +1,25 @@
-"""The tree of a URDF's links and joints, checked, and the path of the chain through it (see :mod:`symkin.io.urdf`)."""
+"""The tree of a URDF's links and joints, checked, and the path of the chain through it (see :mod:`symkin.io.urdf`).
+
+* :func:`read_tree` -- the links and joints of a parsed ``<robot>``, checked
+  to form one tree (names, ends, one root, no loop, no xacro);
+* :func:`chain_joints` -- the joints from the root link to a tip link.
+
+Examples
+--------
+>>> import xml.etree.ElementTree as ET
+>>> from symkin.io.urdf_tree import chain_joints, read_tree
+>>> robot = ET.fromstring(
+...     '<robot name="y"><link name="base"/><link name="left"/><link name="right"/>'
+...     '<joint name="jl" type="revolute"><parent link="base"/><child link="left"/></joint>'
+...     '<joint name="jr" type="revolute"><parent link="base"/><child link="right"/></joint></robot>')
+>>> links, joints, child_of, children, root_link = read_tree(robot)
+>>> chain_joints(joints, child_of, children, root_link, links, "right")
+['jr']
+>>> chain_joints(joints, child_of, children, root_link, links, None)
+Traceback (most recent call last):
+...
+symkin.RobotFileError: link 'base' has 2 child joints; pass tip= to choose a branch (the leaf links are 'left', 'right')
+"""
 
 from __future__ import annotations
 
@@ -16,7 +37,24 @@ _XACRO = "{http://www.ros.org/wiki/xacro}"
 
 
 def show_name(name) -> str:
-    """``repr`` of a name from the file, cut short (messages stay one line)."""
+    """``repr`` of a name from the file, cut short (messages stay one line).
+
+    Parameters
+    ----------
+    name : object
+        A name as the file gives it (usually a str).
+
+    Returns
+    -------
+    str
+        Its ``repr`` if at most 60 characters, else its first 57 and ``...'``.
+
+    Examples
+    --------
+    >>> from symkin.io.urdf_tree import show_name
+    >>> show_name("tool0"), len(show_name("x" * 100))
+    ("'tool0'", 61)
+    """
     r = repr(name)
     return r if len(r) <= 60 else r[:57] + "...'"
 
@@ -47,7 +85,52 @@ def _end(j, jn, which, links):
 
 
 def read_tree(root):
-    """``(links, joints, child_of, children, root_link)`` of the checked tree of a parsed ``<robot>``."""
+    """``(links, joints, child_of, children, root_link)`` of the checked tree of a parsed ``<robot>``.
+
+    Checks what a serial chain needs of the file: no xacro elements, at most
+    :data:`MAX_JOINTS` joints and :data:`MAX_LINKS` links, at least one link,
+    unique non-empty names, every joint with one parent and one child that
+    are defined links, no link the child of two joints, one root link and
+    every link reached from it.
+
+    Parameters
+    ----------
+    root : xml.etree.ElementTree.Element
+        The parsed ``<robot>`` element.
+
+    Returns
+    -------
+    links : dict
+        Link name → ``<link>`` element, in file order.
+    joints : dict
+        Joint name → ``<joint>`` element, in file order.
+    child_of : dict
+        Link name → the name of the joint whose child it is (all but the root).
+    children : dict
+        Link name → the names of the joints whose parent it is (links with any).
+    root_link : str
+        The one link that is no joint's child.
+
+    Raises
+    ------
+    symkin.io.grammar.RobotFileError
+        Naming what is wrong: a missing or repeated name, an undefined link,
+        a loop, several roots, a xacro element, too many elements.
+
+    Examples
+    --------
+    >>> import xml.etree.ElementTree as ET
+    >>> from symkin.io.urdf_tree import read_tree
+    >>> robot = ET.fromstring(
+    ...     '<robot name="arm"><link name="base"/><link name="upper"/><link name="tool"/>'
+    ...     '<joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/></joint>'
+    ...     '<joint name="flange" type="fixed"><parent link="upper"/><child link="tool"/></joint></robot>')
+    >>> links, joints, child_of, children, root_link = read_tree(robot)
+    >>> list(links), list(joints), root_link
+    (['base', 'upper', 'tool'], ['shoulder', 'flange'], 'base')
+    >>> child_of, children
+    ({'upper': 'shoulder', 'tool': 'flange'}, {'base': ['shoulder'], 'upper': ['flange']})
+    """
     xacro = next((e for e in root.iter() if str(e.tag).startswith(_XACRO) or str(e.tag).startswith("xacro:")), None)
     if xacro is not None:
         raise RobotFileError(f"URDF holds the xacro element <{str(xacro.tag).replace(_XACRO, 'xacro:')}>: "
@@ -93,7 +176,42 @@ def read_tree(root):
 
 
 def chain_joints(joints, child_of, children, root_link, links, tip):
-    """The joints from the root to ``tip`` (or to the only leaf), in order."""
+    """The joints from the root to ``tip`` (or to the only leaf), in order.
+
+    Parameters
+    ----------
+    joints, child_of, children, root_link, links
+        The tree as :func:`read_tree` returns it.
+    tip : str or None
+        The name of the link the chain ends in; ``None`` follows the tree to
+        its only leaf.
+
+    Returns
+    -------
+    list of str
+        The names of the joints from ``root_link`` to the tip, fixed ones
+        included.
+
+    Raises
+    ------
+    symkin.io.grammar.RobotFileError
+        ``tip`` is not a link name of the file or is the root link, or, with
+        no ``tip``, the tree branches (the message lists the leaf links).
+
+    Examples
+    --------
+    >>> import xml.etree.ElementTree as ET
+    >>> from symkin.io.urdf_tree import chain_joints, read_tree
+    >>> robot = ET.fromstring(
+    ...     '<robot name="arm"><link name="base"/><link name="upper"/><link name="tool"/>'
+    ...     '<joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/></joint>'
+    ...     '<joint name="flange" type="fixed"><parent link="upper"/><child link="tool"/></joint></robot>')
+    >>> links, joints, child_of, children, root_link = read_tree(robot)
+    >>> chain_joints(joints, child_of, children, root_link, links, None)
+    ['shoulder', 'flange']
+    >>> chain_joints(joints, child_of, children, root_link, links, "upper")
+    ['shoulder']
+    """
     child = {jn: j.find("child").get("link") for jn, j in joints.items()}
     if tip is not None:
         if not isinstance(tip, str):

@@ -144,7 +144,42 @@ class Jacobian(MatrixResult):
         """
         return self._named(task_rows(task, self.row_names))
 
-    def _task_matrix(self, task=None, rows=None):
+    def task_matrix(self, task=None, rows=None):
+        """``(A, names)``: the matrix of the task rows and the names of its rows, in this Jacobian's row order.
+
+        What :meth:`det`, :meth:`determinant` and :meth:`singularities`
+        take the determinant of.
+
+        Parameters
+        ----------
+        task : str or sequence of str, optional
+            A preset (``"full"``, ``"position"``, ``"orientation"``,
+            ``"planar"``) or row names; default :attr:`task`.
+        rows : sequence of int, optional
+            Row indices instead of ``task`` (not both).
+
+        Returns
+        -------
+        (ImmutableMatrix, tuple of str)
+
+        Raises
+        ------
+        InputError
+            Both ``task`` and ``rows``, an unknown preset or row name, a
+            repeated row.
+        ShapeError
+            A row index out of range.
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> J = robots.planar_3r().jacobian()
+        >>> A, names = J.task_matrix()
+        >>> A.shape, names
+        ((3, 3), ('v_x', 'v_y', 'omega_z'))
+        >>> J.task_matrix(rows=[5, 0])[1]
+        ('v_x', 'omega_z')
+        """
         if rows is not None and task is not None:
             raise InputError("give task= or rows=, not both")
         if rows is not None:
@@ -156,7 +191,7 @@ class Jacobian(MatrixResult):
 
     def determinant(self, task=None, rows=None, gram: bool = False):
         """``(det, description)`` of the task rows; see :func:`determinant`."""
-        A, names = self._task_matrix(task, rows)
+        A, names = self.task_matrix(task, rows)
         return self._cached_determinant(A, names, gram)
 
     def _cached_determinant(self, A, names, gram):
@@ -169,7 +204,7 @@ class Jacobian(MatrixResult):
         ending in a fixed tail of tool frames, on that of the last moving
         frame's origin (the tail is a rigid twist transformation of
         determinant one, and the wrist's Jacobian is the cheaper). Rows that
-        are dependent everywhere (:meth:`_generic_rank`) give zero at once,
+        are dependent everywhere (:meth:`generic_rank`) give zero at once,
         and the description says so.
         """
         cache = self.__dict__.setdefault("_determinants", {})
@@ -188,7 +223,7 @@ class Jacobian(MatrixResult):
                 if C is not self:  # the chain caches C, so its determinants are shared
                     cache[key] = C._cached_determinant(C.matrix, names, gram)
                     return cache[key]
-            if self._generic_rank(A, names) < min(A.shape) and (A.rows >= A.cols
+            if self._rank_of(A, names) < min(A.shape) and (A.rows >= A.cols
                                                                  or math.comb(A.cols, A.rows) <= MAX_MINORS):
                 d = sp.S.Zero if A.rows >= A.cols else (sp.S.Zero,) * math.comb(A.cols, A.rows)
                 cache[key] = (d, describe_determinant(A, rows) + dependent_note(self, A, names))
@@ -196,23 +231,72 @@ class Jacobian(MatrixResult):
                 cache[key] = task_determinant(A, names, gram, rows=rows)
         return cache[key]
 
-    def _generic_rank(self, A, names) -> int:
-        """The rank of the task rows ``A`` almost everywhere (seeded random configurations), cached."""
+    def generic_rank(self, task=None, rows=None) -> int:
+        """The rank of the task rows almost everywhere: at seeded random configurations, cached.
+
+        :func:`symkin.core.determinants.generic_rank` of the rows at random
+        joint values (and parameter values where none is published). Less
+        than ``min(A.shape)``: the rows are dependent in every
+        configuration, their determinant is identically zero and they have
+        no singular set. Rows without numbers to sample count as independent.
+
+        Parameters
+        ----------
+        task, rows
+            As for :meth:`task_matrix` (default :attr:`task`).
+
+        Returns
+        -------
+        int
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> J = robots.planar_3r().jacobian()
+        >>> J.generic_rank(), J.generic_rank("position"), J.generic_rank("full")
+        (3, 2, 3)
+        """
+        return self._rank_of(*self.task_matrix(task, rows))
+
+    def _rank_of(self, A, names) -> int:
+        """:meth:`generic_rank` of the rows ``A`` named ``names`` (of :meth:`task_matrix`), cached by name."""
         cache = self.__dict__.setdefault("_ranks", {})
         if names not in cache:
             S = samples(A)
             cache[names] = min(A.shape) if S is None else generic_rank(S)  # no numbers: taken as independent
         return cache[names]
 
-    def _rows_text(self, names) -> str:
-        """The rows in words, with the frame they are described in unless their determinant is that of ⁰J's rows.
+    def describe_task(self, task=None, rows=None) -> str:
+        """The task rows in words, with the frame they are described in unless their determinant is that of ⁰J's rows.
 
         The rows of ``{}^jJ`` are ``diag({}^j_0R, {}^j_0R)`` times those of
         ``{}^0J``; when ``{}^j_0R`` maps the task's axes among themselves
         (all six rows; the planar rows of frames whose z axes are parallel),
         the task's determinant is the same in both frames up to sign and
         the frame is not named. Otherwise the text says ``in frame j``.
+        :meth:`determinant` and :class:`~symkin.errors.DependentRowsError`
+        describe their rows so.
+
+        Parameters
+        ----------
+        task, rows
+            As for :meth:`task_matrix` (default :attr:`task`).
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> J = robots.planar_2r().jacobian(frame=2)
+        >>> J.describe_task(), J.describe_task(("v_x", "v_z"))
+        ('rows v_x, v_y', 'rows v_x, v_z in frame 2')
         """
+        return self._rows_text(self.task_matrix(task, rows)[1])
+
+    def _rows_text(self, names) -> str:
+        """:meth:`describe_task` of the rows named ``names``."""
         text = describe_rows(names)
         j = self.frame
         if j is None or j == 0 or self.chain is None or tuple(names) == ROW_NAMES or not set(names) <= set(ROW_NAMES):
@@ -225,18 +309,34 @@ class Jacobian(MatrixResult):
                 return f"{text} in frame {j}"
         return text
 
-    def _working_task(self):
-        """``(rows, of_full)``: a task with independent rows, to name when the asked rows are dependent.
+    def independent_task(self):
+        """``(rows, of_full)``: a task whose rows are independent, to use where the asked rows are dependent.
 
-        This Jacobian's default task; for a Jacobian of a few rows only
-        (``jacobian(task=...)``), the default task of all six rows in the
-        same frame when that is not within these rows.
+        This Jacobian's default task (:attr:`task`, of full generic rank by
+        construction; empty for a Jacobian that is zero); for a Jacobian of
+        a few rows only (``jacobian(task=...)``), the default task of all
+        six rows of the same point in the same frame when that is not within
+        these rows, and then ``of_full`` is ``True``.
+        :class:`~symkin.errors.DependentRowsError` names this task.
+
+        Returns
+        -------
+        (tuple of str, bool)
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> robots.planar_2r().jacobian().independent_task()
+        (('v_x', 'v_y'), False)
+        >>> J = robots.planar_2r().jacobian(task=("v_z", "omega_x"))   # both rows zero
+        >>> J.task, J.independent_task()
+        ((), (('v_x', 'v_y'), True))
         """
         ch = self.chain
         if ch is not None and self.row_names != ROW_NAMES and self.frame is not None and self.link is not None:
-            try:
-                full = ch.jacobian(frame=self.frame, point=None if self.point.is_zero_matrix else self.point,
-                                   link=self.link, form="closed")
+            try:   # the free function: the chain may be a bare model, without the façade's methods
+                full = jacobian(ch, frame=self.frame, point=None if self.point.is_zero_matrix else self.point,
+                                link=self.link, form="closed")
             except (TypeError, ValueError):
                 return self.task, False
             if not set(full.task) <= set(self.row_names):
@@ -263,7 +363,7 @@ class Jacobian(MatrixResult):
         """
         if method is not None or iszerofunc is not None:
             return self.matrix.det(method=method or "bareiss", iszerofunc=iszerofunc)
-        A, names = self._task_matrix(task, rows)
+        A, names = self.task_matrix(task, rows)
         d, _ = self._cached_determinant(A, names, gram=True)
         return d
 

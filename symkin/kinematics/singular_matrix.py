@@ -7,6 +7,21 @@ determinant methods) and never builds one, so
 :meth:`Jacobian.singularities <symkin.kinematics.jacobian.Jacobian.singularities>`
 and the chain-level function share it without an import circle.
 
+It reads the Jacobian through its public methods only:
+:meth:`~symkin.kinematics.jacobian.Jacobian.task_matrix`,
+:meth:`~symkin.kinematics.jacobian.Jacobian.generic_rank`,
+:meth:`~symkin.kinematics.jacobian.Jacobian.determinant`,
+:meth:`~symkin.kinematics.jacobian.Jacobian.describe_task` and
+:meth:`~symkin.kinematics.jacobian.Jacobian.independent_task`.
+
+Examples
+--------
+>>> from symkin import robots
+>>> from symkin.kinematics.singular_matrix import jacobian_singularities
+>>> J = robots.planar_3r().jacobian()
+>>> jacobian_singularities(J, task="planar").determinant
+l_1*l_2*sin(theta_2)
+
 References
 ----------
 Ghosal, *Velocity and Static Analysis of Manipulators*, the singularities after eq. 18 (det J = 0).
@@ -35,15 +50,15 @@ def jacobian_singularities(J, task=None, rows=None, gram: bool = False, name: st
     >>> [str(c) for c in jacobian_singularities(robots.planar_2r().jacobian())]
     ['sin(theta_2) = 0  (theta_2 = 0, pi)']
     """
-    A, names = J._task_matrix(task, rows)
+    A, names = J.task_matrix(task, rows)
     coords = J.coordinates
-    r = J._generic_rank(A, names)
+    r = J.generic_rank(task, rows)
     if r < min(A.shape):
-        raise DependentRowsError(f"{describe_determinant(A, J._rows_text(names))}: {_dependent_advice(J)} "
+        raise DependentRowsError(f"{describe_determinant(A, J.describe_task(task, rows))}: {_dependent_advice(J)} "
                                  f"(rank {r} < {min(A.shape)} in every configuration, so the determinant is "
                                  "identically zero and names no singular set)")
     try:
-        d, how = J._cached_determinant(A, names, False)
+        d, how = J.determinant(task, rows)
     except SizeLimitError as exc:
         raise size_refusal(exc, name, f"the determinant of {A.rows}x{A.cols} task rows") from None
     if not isinstance(d, tuple):
@@ -71,14 +86,28 @@ def jacobian_singularities(J, task=None, rows=None, gram: bool = False, name: st
 
 
 def dependent_note(J, A, names) -> str:
-    """``": identically zero: ..."`` when the rows ``A`` of ``J`` are dependent everywhere, else ``""``."""
-    if J._generic_rank(A, names) >= min(A.shape):
+    """``": identically zero: ..."`` when the rows ``A`` of ``J`` are dependent everywhere, else ``""``.
+
+    ``(A, names)`` as :meth:`~symkin.kinematics.jacobian.Jacobian.task_matrix`
+    gives them; the advice names :meth:`~symkin.kinematics.jacobian.Jacobian.independent_task`.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.kinematics.singular_matrix import dependent_note
+    >>> J = robots.planar_2r().jacobian()
+    >>> dependent_note(J, *J.task_matrix())
+    ''
+    >>> dependent_note(J, *J.task_matrix(("v_z", "omega_x")))
+    ": identically zero, these rows are dependent everywhere; choose task=('v_x', 'v_y'), whose rows are independent"
+    """
+    if not names or J.generic_rank(task=names) >= min(A.shape):
         return ""
     return ": identically zero, " + _dependent_advice(J)
 
 
 def _dependent_advice(J) -> str:
-    rows, of_full = J._working_task()
+    rows, of_full = J.independent_task()
     if not rows:
         return "the rows are dependent everywhere (J is zero): no task has a singular set"
     where = " of all six rows" if of_full else ""

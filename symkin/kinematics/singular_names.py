@@ -68,6 +68,16 @@ class ConditionReading:
         ``"shoulder"``, ``"elbow"``, ``"wrist"`` (:data:`NAMES`), or ``None`` where no textbook name fits.
     detail : tuple
         The geometric reading as parts (strings and joint variables) for a document.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.kinematics.singular_names import read_conditions
+    >>> (r,) = read_conditions(robots.planar_2r())
+    >>> r.condition.factor, r.design, r.name
+    (sin(theta_2), False, 'elbow')
+    >>> r.detail[:2]
+    ('the axes of ', theta_1)
     """
 
     condition: Singularity
@@ -77,7 +87,20 @@ class ConditionReading:
 
     @property
     def text(self) -> str:
-        """:attr:`detail` as plain text."""
+        """:attr:`detail` as plain text.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symkin import coordinates
+        >>> from symkin.core.singular_sets import Singularity
+        >>> from symkin.kinematics.singular_names import ConditionReading
+        >>> t5, = coordinates("theta_5")
+        >>> r = ConditionReading(Singularity(sp.sin(t5), 1, (t5,)), False, "wrist",
+        ...                      ("the axes of ", t5, " and theta_6 are collinear"))
+        >>> r.text
+        'the axes of theta_5 and theta_6 are collinear'
+        """
         return "".join(p if isinstance(p, str) else str(p) for p in self.detail)
 
 

@@ -117,6 +117,33 @@ def reduced(chain, j: int, N: int, p):
     ``R`` is ``None``. ``model`` is :func:`moving_part` of the chain when
     either happens (``p`` may be ``None``: the origin). Frames are checked
     indices.
+
+    Parameters
+    ----------
+    chain : ChainModel
+    j : int
+        The frame the rows are described in (``0 … n_frames``).
+    N : int
+        The link whose point moves.
+    p : sequence of 3 or None
+        The point, components in {N}; ``None`` for the origin of {N}.
+
+    Returns
+    -------
+    tuple
+        ``(model, j', N', p', R)``: the chain itself and the arguments
+        unchanged (``R`` ``None``) where neither frame is in the tail.
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.kinematics.tool_tail import reduced
+    >>> arm = robots.planar_3r()                  # frame 4 is the fixed tip, l_3 along x_3
+    >>> reduced(arm, 0, 3, None)
+    (SerialChain('planar-3r', RRRF, dof=3), 0, 3, None, None)
+    >>> head, j, N, p, R = reduced(arm, 0, 4, (0, 1, 0))
+    >>> head.n_frames, j, N, p.T, R
+    (3, 0, 3, Matrix([[l_3, 1, 0]]), None)
     """
     m = moving_end(chain)
     if m == 0 or (N <= m and j <= m):

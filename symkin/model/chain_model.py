@@ -48,7 +48,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..core.coordinates import Coordinate
-from ..core.simplification import matmul
+from ..core.simplification import CHAIN, matmul
 from ..core.simplification import simplify as _simplify
 from ..errors import DHError, FrameIndexError, InputTypeError, SizeLimitError
 from .dh import dh_link, dh_parameters
@@ -150,7 +150,7 @@ class ChainModel:
         """
         if simplify is not None and not callable(simplify):
             raise InputTypeError(f"simplify must be callable or None, not {type(simplify).__name__}")
-        return self._remake(self.steps, self.name, self.parameters, simplify)
+        return self.remake(self.steps, simplifier=simplify)
 
     with_simplifier = with_simplify
 
@@ -159,10 +159,64 @@ class ChainModel:
         """The old name of :attr:`simplifier` (it read like a method to call); the same object."""
         return self.simplifier
 
-    def _remake(self, steps, name, parameters, simplifier) -> "ChainModel":
-        """A chain of this chain's class (or its ``derived_class``) with other fields."""
+    def remake(self, steps, name: str | None = None, parameters: Mapping | None = None,
+               simplifier=CHAIN) -> "ChainModel":
+        """A new chain of this chain's kind with other steps (and, if given, another name, parameters, simplifier).
+
+        What derives one chain from another (:meth:`with_simplify`,
+        :meth:`subs`, :func:`symkin.model.constants.name_constants`,
+        :func:`symkin.model.tool.with_tool`) builds it with: the class is this
+        chain's, or its ``derived_class`` where it has one (a
+        :class:`~symkin.io.urdf.URDFChain` gives a plain
+        :class:`~symkin.SerialChain`: its record of the file does not describe
+        other steps), and :attr:`base_name` is kept. The new chain has a new,
+        empty store.
+
+        Parameters
+        ----------
+        steps : sequence of Step
+        name : str, optional
+            Default this chain's.
+        parameters : mapping, optional
+            Default this chain's (``{}`` for none).
+        simplifier : callable, None or ``"chain"``
+            Default (``"chain"``, :data:`symkin.core.simplification.CHAIN`)
+            this chain's; ``None`` for raw products.
+
+        Returns
+        -------
+        ChainModel
+            Of ``type(self)`` or its ``derived_class``.
+
+        Raises
+        ------
+        InputTypeError
+            A ``name`` that is not a string, ``parameters`` that are not a
+            mapping, a ``simplifier`` that is not callable.
+        DHError
+            Steps that are not :class:`~symkin.model.joints.Step` values, or
+            that repeat a coordinate.
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> arm = robots.planar_3r()
+        >>> two = arm.remake(arm.steps[:2], name="two links")
+        >>> two, two.parameters == arm.parameters, two.simplifier is arm.simplifier
+        (SerialChain('two links', RR, dof=2), True, True)
+        >>> arm.remake(arm.steps, parameters={}, simplifier=None).simplifier is None
+        True
+        """
+        if name is not None and not isinstance(name, str):
+            raise InputTypeError(f"a chain's name must be a string, not {type(name).__name__}")
+        if parameters is not None and not isinstance(parameters, Mapping):
+            raise InputTypeError(f"parameters must be a mapping (symbol or name -> value), not {type(parameters).__name__}")
+        if simplifier is not None and not isinstance(simplifier, str) and not callable(simplifier) \
+                or isinstance(simplifier, str) and simplifier != CHAIN:
+            raise InputTypeError(f"simplifier must be callable, None or {CHAIN!r}, not {simplifier!r}")
         cls = getattr(type(self), "derived_class", None) or type(self)
-        return cls(steps, name, parameters, simplifier, base_name=self.base_name)
+        return cls(steps, self.name if name is None else name, self.parameters if parameters is None else parameters,
+                   self.simplifier if isinstance(simplifier, str) else simplifier, base_name=self.base_name)
 
     def simplified(self, M):
         """``M`` through the chain's :attr:`simplifier` (as it is, for ``None``)."""
@@ -462,7 +516,7 @@ class ChainModel:
                 j = Prismatic(j.displacement.xreplace(rep), j.axis.xreplace(rep))
             dh = None if link.dh is None else (link.dh[0],) + tuple(sp.sympify(x).xreplace(rep) for x in link.dh[1:])
             new_links.append(Step(j, link.pre.xreplace(rep), link.post.xreplace(rep), link.name, dh, link.joint_name))
-        return self._remake(tuple(new_links), self.name, {}, self.simplifier)
+        return self.remake(tuple(new_links), parameters={})
 
     def __repr__(self) -> str:
         kinds = "".join(k if k != "fixed" else "F" for k in self.kinds)

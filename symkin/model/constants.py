@@ -76,6 +76,16 @@ class ConstantUse(NamedTuple):
     axis : {"x", "y", "z"}
     sign : {1, -1}
         The entry is ``sign · symbol``.
+
+    Examples
+    --------
+    >>> from symkin import SerialChain, coordinates
+    >>> from symkin.model.constants import named_constants
+    >>> from symkin.model.joints import Revolute, Step, transform
+    >>> q1, q2 = coordinates("theta_1 theta_2")
+    >>> arm = SerialChain((Step(Revolute(q1)), Step(Revolute(q2), transform(p=(0, -0.5, 0)))))
+    >>> named_constants(arm)[0].uses
+    (ConstantUse(frame=2, where='pre', axis='y', sign=-1),)
     """
 
     frame: int
@@ -85,7 +95,28 @@ class ConstantUse(NamedTuple):
 
 
 class NamedConstant(NamedTuple):
-    """A constant length of a chain with its name: ``symbol = value`` (``value > 0``), used at ``uses``."""
+    """A constant length of a chain with its name: ``symbol = value`` (``value > 0``), used at ``uses``.
+
+    Attributes
+    ----------
+    symbol : Symbol
+        ``l_k``, positive (module docstring).
+    value : Expr
+        The magnitude, exactly as the chain has it.
+    uses : tuple of ConstantUse
+        Every entry it stands for, signed.
+
+    Examples
+    --------
+    >>> from symkin import SerialChain, coordinates
+    >>> from symkin.model.constants import named_constants
+    >>> from symkin.model.joints import Revolute, Step, transform
+    >>> q1, q2 = coordinates("theta_1 theta_2")
+    >>> arm = SerialChain((Step(Revolute(q1), transform(p=(0, 0, 0.5))), Step(Revolute(q2), transform(p=(0.5, 0, 0)))))
+    >>> c, = named_constants(arm)
+    >>> c.symbol, c.value, c.symbol.is_positive, len(c.uses)
+    (l_1, 0.500000000000000, True, 2)
+    """
 
     symbol: sp.Symbol
     value: sp.Expr
@@ -227,4 +258,4 @@ def name_constants(chain):
         steps.append(dataclasses.replace(step, **new) if new else step)
     params = dict(chain.parameters)
     params.update({c.symbol: c.value for c in constants})
-    return chain._remake(tuple(steps), chain.name, params, chain.simplifier)
+    return chain.remake(tuple(steps), parameters=params)

@@ -93,4 +93,4 @@ def with_tool(chain, rotation=None, offset=None, name: str = "Tool"):
     step = Step(Fixed(), pre=transform(R, p), name=name)
     # a frame already called so (the catalogue's DH tool row "Tool") gives its name up: {Tool} is the new one
     steps = tuple(replace(s, name=None) if s.name == name else s for s in chain.steps)
-    return chain._remake(steps + (step,), chain.name, chain.parameters, chain.simplifier)
+    return chain.remake(steps + (step,))

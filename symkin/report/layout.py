@@ -195,7 +195,31 @@ class Layout:
         return w
 
     def tag_reserve(self, tag_width: float) -> float:
-        """The room a row leaves for a tag ``tag_width`` pt wide (amsmath's separation included)."""
+        """The room a row leaves for a tag ``tag_width`` pt wide (amsmath's separation included).
+
+        amsmath sets a tag on its row only if two ``\\mintagsep`` (0.5 em
+        each) separate it from the equation, else it drops the tag onto a
+        line of its own; the first row of :meth:`fit` is made this much
+        narrower.
+
+        Parameters
+        ----------
+        tag_width : float
+            The tag's width in pt (:meth:`tag_width`); 0 for no tag.
+
+        Returns
+        -------
+        float
+            ``tag_width`` plus one em at the layout's font size, or 0.0 for
+            no tag.
+
+        Examples
+        --------
+        >>> from symkin.report.layout import Layout
+        >>> lay = Layout(483.7, 11)
+        >>> lay.tag_reserve(20.0), lay.tag_reserve(0.0)
+        (31.0, 0.0)
+        """
         return tag_width + _TAG_SEP * self.size if tag_width > 0 else 0.0
 
     # -- the algorithm -----------------------------------------------------

@@ -61,7 +61,19 @@ _Joint = namedtuple("URDFJoint", "name type parent child xyz rpy axis")  # the f
 
 
 def is_urdf(chain) -> bool:
-    """Whether ``chain`` was read from a URDF (a :class:`~symkin.io.urdf.URDFChain`)."""
+    """Whether ``chain`` was read from a URDF (a :class:`~symkin.io.urdf.URDFChain`).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.io.urdf import from_urdf
+    >>> from symkin.report.urdf_documents import is_urdf
+    >>> arm = from_urdf('''<robot name="r"><link name="a"/><link name="b"/>
+    ...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    ...   </joint></robot>''')
+    >>> is_urdf(arm), is_urdf(robots.planar_2r())
+    (True, False)
+    """
     from ..io.urdf import URDFChain
 
     return isinstance(chain, URDFChain)
@@ -191,17 +203,68 @@ class DecimalDerivation(Derivation):
         return x
 
     def equation(self, lhs, rhs, note=None, *args, **kwargs):
+        """:meth:`Derivation.equation <symkin.report.document.Derivation.equation>` with the values put into ``rhs`` and ``note``.
+
+        A :class:`~symkin.Jacobian` (or any result with a ``matrix``) is written as its matrix.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symkin.report.urdf_documents import DecimalDerivation
+        >>> doc = DecimalDerivation("d", {sp.Symbol("l_1"): sp.Float("0.089159", 6)})
+        >>> doc.equation("y", sp.Matrix([sp.Symbol("l_1"), sp.Rational(1229, 10000), sp.Rational(1, 2)]))
+        >>> doc.equations[0][1].T
+        Matrix([[0.089159, 0.1229, 1/2]])
+        """
         mat = getattr(rhs, "matrix", None)
         rhs = mat if isinstance(mat, sp.MatrixBase) else rhs
         super().equation(lhs, self._put(rhs), self._put(note) if note is not None else None, *args, **kwargs)
 
     def condition(self, singularity, *args, **kwargs):
+        """:meth:`Derivation.condition <symkin.report.document.Derivation.condition>` with the values put into the factor and its roots.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symkin import coordinates
+        >>> from symkin.core.singular_sets import Singularity
+        >>> from symkin.report.urdf_documents import DecimalDerivation
+        >>> t3, l = coordinates("theta_3")[0], sp.Symbol("l_1", positive=True)
+        >>> doc = DecimalDerivation("d", {l: sp.Float("0.089159", 6)})
+        >>> doc.condition(Singularity(l * sp.sin(t3) + sp.cos(t3), 1, (t3, l)))
+        >>> print(doc.to_text().splitlines()[-1])
+        0.089159*sin(theta_3) + cos(theta_3) = 0   (theta_3 in {-1.48187, -1.48187 + pi})
+        """
         super().condition(_Substituted(singularity, self.values), *args, **kwargs)
 
     def paragraph(self, text, latex: bool = False, *args, **kwargs):
+        """:meth:`Derivation.paragraph <symkin.report.document.Derivation.paragraph>` with the values put into its SymPy parts.
+
+        Trusted LaTeX (``latex=True``) is left as it is.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symkin.report.urdf_documents import DecimalDerivation
+        >>> doc = DecimalDerivation("d", {sp.Symbol("l_1"): sp.Float("0.089159", 6)})
+        >>> doc.paragraph(["the offset is ", 2 * sp.Symbol("l_1"), " m"])
+        >>> doc.to_text().splitlines()[-1]
+        'the offset is 0.178318 m'
+        """
         super().paragraph(text if latex else self._put(text), latex, *args, **kwargs)
 
     def heading(self, text, *args, **kwargs):
+        """:meth:`Derivation.heading <symkin.report.document.Derivation.heading>` with the values put into its SymPy parts.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symkin.report.urdf_documents import DecimalDerivation
+        >>> doc = DecimalDerivation("d", {sp.Symbol("l_1"): sp.Float("0.5", 6)})
+        >>> doc.heading(["At a height of ", 2 * sp.Symbol("l_1"), " m"])
+        >>> doc.to_text().splitlines()[-2]
+        'At a height of 1.00000 m'
+        """
         super().heading(self._put(text), *args, **kwargs)
 
 
@@ -249,7 +312,21 @@ def _fallback_joints(chain) -> tuple:
 
 
 def urdf_joint_rows(chain) -> tuple:
-    """The joint table's rows: ``(name, type, parent, child, axis, xyz, rpy)`` strings, one per step."""
+    """The joint table's rows: ``(name, type, parent, child, axis, xyz, rpy)`` strings, one per step.
+
+    The fields of :func:`urdf_joints` in the tables' column order, an
+    empty axis as ``""`` and an empty origin as ``"0 0 0"``.
+
+    Examples
+    --------
+    >>> from symkin.io.urdf import from_urdf
+    >>> from symkin.report.urdf_documents import urdf_joint_rows
+    >>> arm = from_urdf('''<robot name="r"><link name="a"/><link name="b"/>
+    ...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    ...     <origin xyz="0 0 0.089159"/></joint></robot>''')
+    >>> urdf_joint_rows(arm)
+    (('j1', 'revolute', 'a', 'b', '0 0 1', '0 0 0.089159', '0 0 0'),)
+    """
     return tuple((str(j.name), str(j.type), str(j.parent), str(j.child), str(j.axis or ""), str(j.xyz or "0 0 0"),
                   str(j.rpy or "0 0 0")) for j in urdf_joints(chain))
 
@@ -420,7 +497,17 @@ def parameter_table_latex(source, named) -> str:
 
 
 def parameter_table_text(source, named) -> str:
-    """The parameters of ``named`` with their values, as aligned text (see :func:`parameter_table_latex`)."""
+    """The parameters of ``named`` with their values, as aligned text (see :func:`parameter_table_latex`).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.report.urdf_documents import parameter_table_text
+    >>> print(parameter_table_text(robots.planar_2r(), robots.planar_2r()))
+    parameter  value  where
+    l_1        1
+    l_2        1
+    """
     rows = [["parameter", "value", "where"]]
     for k, v, u, w in _parameter_rows(source, named):
         rows.append([str(k), (v + " " + u).strip(), ", ".join(f"{who} {what} = {sign}{k}" for who, what, sign in w)])
@@ -428,7 +515,20 @@ def parameter_table_text(source, named) -> str:
 
 
 def parameter_table_markdown(source, named) -> str:
-    """The parameters of ``named`` with their values, as a Markdown table (every cell escaped)."""
+    """The parameters of ``named`` with their values, as a Markdown table (every cell escaped).
+
+    Examples
+    --------
+    >>> from symkin.io.urdf import from_urdf
+    >>> from symkin.report.urdf_documents import document_chain, parameter_table_markdown
+    >>> arm = from_urdf('''<robot name="r"><link name="a"/><link name="b"/>
+    ...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    ...     <origin xyz="0 0 0.089159"/></joint></robot>''')
+    >>> print(parameter_table_markdown(arm, document_chain(arm, "named")[0]))
+    | parameter | value | where |
+    |---|---|---|
+    | $l_{1}$ | 0\\.089159 m | j1 origin z $= l_{1}$ |
+    """
     p = LectureLatexPrinter(compact=False)
     lines = ["| parameter | value | where |", "|---|---|---|"]
     for k, v, unit, where in _parameter_rows(source, named):
@@ -447,6 +547,26 @@ def joints_section(doc, source, chain, numbers, digits: int = 6, constants: str 
     option they come from. A chain that is not from a URDF gets only its
     parameter table here (``constants="named"``) or the statement of the
     decimals' precision; its DH table is the caller's.
+
+    Raises
+    ------
+    InputTypeError
+        For a ``doc`` that is not a :class:`~symkin.report.document.Derivation`.
+
+    Examples
+    --------
+    >>> from symkin.io.urdf import from_urdf
+    >>> from symkin.report.document import Derivation
+    >>> from symkin.report.urdf_documents import document_chain, joints_section
+    >>> arm = from_urdf('''<robot name="r"><link name="a"/><link name="b"/>
+    ...   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    ...     <origin xyz="0 0 0.089159"/></joint></robot>''')
+    >>> named, numbers = document_chain(arm)
+    >>> doc = Derivation("r")
+    >>> joints_section(doc, arm, named, numbers)
+    True
+    >>> print(doc.to_text().splitlines()[-1])
+    l_1        0.089159 m  j1 origin z = l_1
     """
     if not isinstance(doc, Derivation):
         raise InputTypeError(f"joints_section writes into a Derivation, not {type(doc).__name__}")
