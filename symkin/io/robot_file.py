@@ -80,6 +80,7 @@ from ..core.coordinates import Coordinate
 from ..errors import DHError
 from .grammar import (FUNCTIONS, MAX_DEPTH, MAX_EXPR_CHARS, MAX_FILE_BYTES, MAX_POWER, MAX_ROWS, RobotFileError, check_label, check_name, expr_text, parse_expr, show_text, tokenize)
 from .safe_text import load_toml, name_list, read_text, toml_string
+from .tool_text import is_tool_step, tool_table
 
 __all__ = ["RobotFileError", "parse_expr", "from_toml", "to_toml", "load", "from_urdf", "tool_argument",
            "MAX_FILE_BYTES", "MAX_EXPR_CHARS", "MAX_DEPTH", "MAX_ANGLE"]
@@ -367,12 +368,17 @@ def to_toml(chain: SerialChain) -> str:
     """Write a DH chain as TOML that :func:`from_toml` reads back identically.
 
     Parameters that are not positive are listed under ``real`` (so none is
-    taken for a mistyped variable); text fields are escaped TOML strings.
+    taken for a mistyped variable); text fields are escaped TOML strings. A
+    tool frame after the rows (:meth:`~symkin.SerialChain.with_tool`) is
+    written as the ``[tool]`` table (:func:`symkin.io.tool_text.tool_table`:
+    its offset, its rotation as a matrix or a roll-pitch-yaw, its name), so
+    that the chain read back has the same tool transform and Jacobian; a
+    float in it is written as its shortest decimal.
 
     Parameters
     ----------
     chain : SerialChain
-        A chain built from DH rows.
+        A chain built from DH rows, optionally with a tool frame after them.
 
     Returns
     -------
@@ -383,23 +389,35 @@ def to_toml(chain: SerialChain) -> str:
     ------
     RobotFileError
         For chains not built from DH rows (e.g. from URDF), or names or
-        expressions the file grammar cannot express.
+        expressions the file grammar cannot express (a tool rotation that
+        is not a roll-pitch-yaw of such angles).
 
     Examples
     --------
     >>> from symkin import robots
-    >>> from symkin.io.robot_file import to_toml
+    >>> from symkin.io.robot_file import from_toml, to_toml
     >>> print(to_toml(robots.planar_2r()).splitlines()[2])
     variables = ["theta_1", "theta_2"]
+    >>> tooled = robots.planar_2r().with_tool(offset=(0.1, 0, 0))
+    >>> to_toml(tooled).splitlines()[-3:]
+    ['[tool]', 'offset = ["0.1", "0", "0"]', 'name = "Tool"']
+    >>> from_toml(to_toml(tooled)).transform(4, 3)[:3, 3].T
+    Matrix([[1/10, 0, 0]])
     """
-    if any(link.dh is None for link in chain.steps):
-        raise RobotFileError("only chains built from DH rows can be written as TOML")
-    conv = chain.steps[0].dh[0]
+    rows, tool = chain.steps, None
+    if len(rows) > 1 and rows[-1].dh is None and is_tool_step(rows[-1]):
+        rows, tool = rows[:-1], rows[-1]        # with_tool's frame {Tool}: the [tool] table
+    if any(link.dh is None for link in rows):
+        raise RobotFileError("only chains built from DH rows (and a tool frame after them, chain.with_tool) "
+                             "can be written as TOML")
+    conv = rows[0].dh[0]
     variables = [check_name(str(q), "to_toml: variables") for q in chain.coordinates]
     params = set(chain.parameters)
-    for link in chain.steps:
+    for link in rows:
         for e in link.dh[1:]:
             params |= {s for s in sp.sympify(e).free_symbols if not isinstance(s, Coordinate)}
+    if tool is not None:
+        params |= {s for s in tool.pre.free_symbols if not isinstance(s, Coordinate)}
     positive = sorted(check_name(s.name, "to_toml: parameters") for s in params if s.is_positive)
     real = sorted(check_name(s.name, "to_toml: parameters") for s in params if not s.is_positive)
     lines = [f"name = {toml_string(chain.name)}", f'convention = "{conv}"',
@@ -413,7 +431,7 @@ def to_toml(chain: SerialChain) -> str:
         for k in sorted(chain.parameters, key=lambda s: s.name):
             lines.append(f'{k.name} = "{expr_text(sp.sympify(chain.parameters[k]))}"')
         lines.append("")
-    for link in chain.steps:
+    for link in rows:
         _, alpha, a, d, theta = link.dh
         lines.append("[[rows]]")
         for key, val in (("alpha", alpha), ("a", a), ("d", d), ("theta", theta)):
@@ -423,6 +441,8 @@ def to_toml(chain: SerialChain) -> str:
         if link.name:
             lines.append(f"name = {toml_string(link.name)}")
         lines.append("")
+    if tool is not None:
+        lines += [*tool_table(tool), ""]
     return "\n".join(lines)
 
 

@@ -219,13 +219,56 @@ class URDFChain(SerialChain):
     snapped : tuple of Snap
         Every number read as an exact value other than its decimal, joint by
         joint along the chain, each joint's ``xyz``, ``rpy``, ``axis`` and
-        ``<mimic>`` offset in that order (empty with ``snap=False``). Chains derived
-        from this one (``with_simplify``, ``subs``) are plain chains without it.
+        ``<mimic>`` offset in that order (empty with ``snap=False``).
+
+    :meth:`with_simplify` (``with_simplifier``) and :meth:`subs` keep the
+    steps one for one, so their chains are URDF chains too, with the same
+    ``urdf_joints`` and ``snapped`` (a document of them still shows the
+    URDF's joint table); chains of other steps (``with_tool``,
+    :func:`~symkin.model.constants.name_constants`, ``remake``) are plain
+    :class:`~symkin.chain.SerialChain` values, which the file's record no
+    longer describes.
     """
 
     snapped: tuple = ()
     urdf_joints: tuple = ()
-    derived_class = SerialChain   # with_simplify / subs give plain chains (the snaps are this file's)
+    derived_class = SerialChain   # chains of other steps are plain: the record is of this file's steps
+
+    def _keeping_the_file(self, chain) -> "URDFChain":
+        """``chain``, derived from this one step for step, as a URDF chain with this one's record of the file."""
+        return URDFChain(chain.steps, chain.name, chain.parameters, chain.simplifier, base_name=chain.base_name,
+                         snapped=self.snapped, urdf_joints=self.urdf_joints)
+
+    def with_simplify(self, simplify) -> "URDFChain":
+        """The same URDF chain with another simplifier (``None`` for none), its joints' record kept.
+
+        Examples
+        --------
+        >>> from symkin.io.urdf import from_urdf
+        >>> arm = from_urdf('<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="revolute">'
+        ...                 '<parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>')
+        >>> raw = arm.with_simplify(None)
+        >>> type(raw).__name__, raw.simplifier, raw.urdf_joints == arm.urdf_joints
+        ('URDFChain', None, True)
+        """
+        return self._keeping_the_file(super().with_simplify(simplify))
+
+    with_simplifier = with_simplify
+
+    def subs(self, values=None) -> "URDFChain":
+        """A new URDF chain with parameter values substituted (see :meth:`symkin.SerialChain.subs`), its
+        joints' record kept.
+
+        Examples
+        --------
+        >>> from symkin.io.urdf import from_urdf
+        >>> arm = from_urdf('<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="revolute">'
+        ...                 '<parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>')
+        >>> done = arm.subs()
+        >>> type(done).__name__, done.urdf_joints[0].name, done.base_name
+        ('URDFChain', 'j', 'a')
+        """
+        return self._keeping_the_file(super().subs(values))
 
 _MOVING = {"revolute": "R", "continuous": "R", "prismatic": "P"}
 _TYPES = ("revolute", "continuous", "prismatic", "fixed")

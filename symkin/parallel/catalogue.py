@@ -27,9 +27,11 @@ import sympy as sp
 from .mechanism import ClosedLoop
 from ..core.coordinates import coordinates
 from ..errors import MechanismError
+from .names import DISPLAY_NAMES, MECHANISM_SLUGS, display_name  # the catalogue's display names (re-exported)
 from .serial_legs import platform_twist_jacobian
 
-__all__ = ["four_bar", "five_bar", "three_rpr", "stewart_gough", "five_bar_ik", "CATALOGUE", "get"]
+__all__ = ["four_bar", "five_bar", "three_rpr", "stewart_gough", "five_bar_ik", "CATALOGUE", "get",
+           "DISPLAY_NAMES", "MECHANISM_SLUGS", "display_name"]
 
 
 def _finish(mech: ClosedLoop, numeric: bool) -> ClosedLoop:

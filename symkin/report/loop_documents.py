@@ -5,18 +5,22 @@ after eliminating the passive rates and the Gosselin–Angeles singularity
 types of the mechanism it is given into a :class:`symkin.Derivation`. It only
 reads the mechanism (a :class:`symkin.parallel.mechanism.ClosedLoop`, or anything with
 the same interface), so this module depends on nothing above the document
-level.
+level but the catalogue's display names: the title names a catalogue
+mechanism as :func:`symkin.parallel.names.display_name` does ("Four-bar
+linkage", not the slug ``four-bar``), any other by its own ``name``, as
+serial documents use :func:`symkin.robots.serial.display_name`.
 
 Examples
 --------
 >>> from symkin.parallel import four_bar
 >>> print(derivation(four_bar(), "jacobian").to_text().splitlines()[0])
-four-bar: loop-closure velocity analysis
+Four-bar linkage: loop-closure velocity analysis
 """
 
 from __future__ import annotations
 
 from ..errors import InputError, InputTypeError
+from ..parallel.names import display_name
 
 __all__ = ["WHAT", "derivation"]
 
@@ -41,7 +45,7 @@ def derivation(mech, what: str = "jacobian"):
         raise InputError(f"what must be one of {', '.join(WHAT)}, not {what!r}")
     if not all(hasattr(mech, attr) for attr in _INTERFACE):
         raise InputTypeError(f"derivation() takes a ClosedLoop, not {type(mech).__name__}")
-    doc = Derivation(f"{mech.name}: loop-closure velocity analysis")
+    doc = Derivation(f"{display_name(mech.name)}: loop-closure velocity analysis")
     Jx, Jt, Jp = mech.constraint_jacobians()
     xname = r"\mathbf{t}" if mech.twist is not None else r"\mathbf{x}"
     if what in ("constraints", "all"):

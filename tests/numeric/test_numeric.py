@@ -2,7 +2,6 @@
 
 import ctypes
 import json
-import os
 import shutil
 import subprocess
 import sys
@@ -15,21 +14,12 @@ import sympy as sp
 import symkin
 from symkin import InputTypeError, ShapeError, coordinates, robots
 from symkin.core.code_export import c_code, python_code, write_c, write_python
-from symkin.numeric import c_available
 from support import EXACT_TOL, FD_STEP, FD_TOL
 from support import NUMERIC_SLOW_ARMS, slow_when
 
-pytestmark = pytest.mark.numeric
+pytestmark = [pytest.mark.numeric, pytest.mark.usefixtures("c_backend")]  # tests/numeric/conftest.py
 
 BACKENDS = ["numpy", pytest.param("c", marks=pytest.mark.slow)]  # the C backend: a C compile per case
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _c_backend_present():
-    if not c_available():
-        if os.environ.get("CI"):
-            pytest.fail("the C backend (cc + Python headers) must work in CI")
-        pytest.skip("no C compiler here")
 
 
 @pytest.fixture(scope="module")
@@ -360,7 +350,6 @@ def test_export_name_checked():
         python_code("class", [x], x)
 
 
-@pytest.mark.skipif(not symkin.numeric.c_available(), reason="no C compiler")
 def test_loading_a_c_function_keeps_subnormal_numbers():
     """-ffast-math at link time would set flush-to-zero for the whole process (crtfastmath.o)."""
     import sympy as sp

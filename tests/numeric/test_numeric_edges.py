@@ -9,7 +9,6 @@ misaligned inputs; damped least squares against the minimiser of
 """
 
 import logging
-import os
 import tracemalloc
 
 import numpy as np
@@ -19,23 +18,14 @@ import sympy as sp
 import symkin
 from symkin import InputError, InputTypeError, ShapeError, SingularConfigurationError, robots
 from symkin.kinematics import inverse as inverse_module
-from symkin.numeric import c_available
 from symkin.numeric import c_linalg
 from symkin.numeric.c_linalg import damped_least_squares
 
-pytestmark = pytest.mark.numeric
+pytestmark = [pytest.mark.numeric, pytest.mark.usefixtures("c_backend")]  # tests/numeric/conftest.py
 
 TOL = 1e-12
 #: Tests that compile C modules (into the session's fresh cache): the slow tier, as conftest.py asks.
 compiles = pytest.mark.slow
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _c_backend_present():
-    if not c_available():
-        if os.environ.get("CI"):
-            pytest.fail("the C backend (cc + Python headers) must work in CI")
-        pytest.skip("no C compiler here")
 
 
 def _functions(args, M, params=None):
