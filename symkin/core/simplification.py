@@ -30,6 +30,7 @@ import sympy as sp
 from sympy.polys.polyerrors import CoercionFailed, GeneratorsError, PolynomialError
 from sympy.polys.rings import ring
 
+from .operations import count_ops
 from .coordinates import Coordinate
 from ..errors import InputError
 from ..lazy import public
@@ -405,7 +406,7 @@ def check_size(expr, stage: str, limit: int | None, advice: str = SIZE_ADVICE, t
     from ..errors import SizeLimitError
 
     entries = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
-    counts = [sp.count_ops(e) for e in entries]
+    counts = [count_ops(e) for e in entries]
     ops = max(counts, default=0)
     if limit is not None and ops > limit:
         raise SizeLimitError(f"{stage}: an expression of {ops} operations is past the bound of {limit} "
@@ -510,9 +511,9 @@ def count_ops_cse(exprs) -> int:
     4
     """
     reps, reduced = cse(exprs if isinstance(exprs, (list, tuple)) else [exprs])
-    total = sum(sp.count_ops(r) for _, r in reps)
+    total = sum(count_ops(r) for _, r in reps)
     for e in reduced:
-        total += sum(sp.count_ops(x) for x in e) if isinstance(e, sp.MatrixBase) else sp.count_ops(e)
+        total += count_ops(e)
     return int(total)
 
 
