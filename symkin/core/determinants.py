@@ -33,11 +33,11 @@ import itertools
 import numpy as np
 import sympy as sp
 
-from .simplification import MAX_SIMPLIFY_OPS, check_size, simplify as _simplify
+from .simplification import check_size, simplify as _simplify
 from ..errors import InputError
 
 __all__ = ["block_det", "maximal_minors", "factor_pieces", "generic_rank", "numeric_samples", "RANK_TOL",
-           "RANK_SAMPLES", "RANK_SEED", "MAX_DET_OPS"]
+           "RANK_SAMPLES", "RANK_SEED", "MAX_DET_OPS", "MAX_FACTOR_OPS"]
 
 #: Relative tolerance of :func:`generic_rank`: a singular value at most ``RANK_TOL`` times the largest
 #: counts as zero. Exact dependence leaves round-off (~1e-16) there; independent rows of an arm at a random
@@ -52,6 +52,13 @@ RANK_SEED = 20261222
 #: (a wrist centre splits them in 3 × 3 blocks) stay below 1,200; a URDF arm with six decimal-angle
 #: joints has 3,600 and its first 3 × 3 minors already pass :data:`MAX_SIMPLIFY_OPS`.
 MAX_DET_OPS = 2_500
+#: Largest piece of a determinant, in operations, that :func:`factor_pieces` hands to :func:`sympy.factor`.
+#: Multivariate factoring (Wang's algorithm) grows with the terms and the trigonometric generators, not
+#: with the size alone: the catalogue's largest piece (the Panda's position rows, 2,485 operations in 11
+#: generators) factors in 2.7 s; the Gram determinant of a 5-joint URDF arm (SO-101, 5,763 operations in
+#: 17 generators) ran for minutes. Past the bound: :class:`~symkin.SizeLimitError`, which the singular set
+#: turns into its advice to search numerically.
+MAX_FACTOR_OPS = 3_000
 
 
 # ---------------------------------------------------------------------------
@@ -191,7 +198,8 @@ def factor_pieces(d):
     if isinstance(d, sp.Pow):
         return factor_pieces(d.base) ** d.exp
     piece = _simplify(d, group=None)
-    check_size(piece, "factoring", MAX_SIMPLIFY_OPS)
+    check_size(piece, "factoring", MAX_FACTOR_OPS, "look for singular configurations numerically instead (the rank "
+               "of the Jacobian at sampled configurations)")
     return sp.factor(piece)
 
 

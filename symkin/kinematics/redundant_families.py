@@ -10,7 +10,14 @@ stated in closed form: minimal conjunctions of joint values
 
 How: the candidate values of each joint are the roots of the minors'
 one-variable factors and the axis-aligning values ``0, ±π/2, π`` (``0``
-for a prismatic joint). Conjunctions of up to ``depth`` of them are
+for a prismatic joint). In a task matrix past :data:`MAX_IRRATIONAL_OPS`
+operations, a factor of a turning joint gives its roots only if all of them
+are rational multiples of π, whose sines and cosines are exact short
+numbers: a root such as ``θ_4 = -atan(32551/77027)`` (a URDF arm's offset
+link) makes every substituted entry a quadratic irrational, and the proof
+of a family through it took 5-50 s each (minutes for a 7-axis arm).
+:func:`costly_roots` names the factors left out, so that the singular set
+can say so. Conjunctions of up to ``depth`` of them are
 screened numerically (random values of the other joints; numeric rank of
 ``A``), smallest first, and each survivor is **proved** symbolically: the
 values are substituted into ``A`` and every maximal minor of the result is
@@ -48,12 +55,17 @@ import sympy as sp
 
 from ..core.simplification import is_trig_zero
 from ..core.determinants import block_det
+from ..core.operations import count_ops
 from ..core.singular_sets import Singularity, SingularFamily
 
-__all__ = ["redundant_families"]
+__all__ = ["redundant_families", "costly_roots"]
 
 #: Singular-value ratio below which a numeric task matrix counts as rank-deficient.
 RANK_TOL = 1e-9
+#: Largest task matrix (operations over its entries) whose families are also tried through roots that are no
+#: rational multiple of π. The catalogue's 7-axis task rows have 250-292 operations and no such roots; the
+#: xArm7's (464) have them, and each proof through one took 5-50 s.
+MAX_IRRATIONAL_OPS = 200
 _ANGLES = (sp.S.Zero, sp.pi / 2, sp.pi, -sp.pi / 2)
 
 
@@ -90,10 +102,9 @@ def _proved(A, rep) -> bool:
     return True
 
 
-def _candidates(coords, angles, minor_factors):
-    """Candidate values per joint: roots of one-variable factors, then axis-aligning values."""
-    roots = {q: [] for q in coords}
-    sources = {}
+def _one_variable_roots(coords, angles, minor_factors):
+    """``[(factor, q, values)]``: the one-variable factors of the minors with at most four roots, and the roots."""
+    out = []
     for f in sorted(set(minor_factors), key=sp.default_sort_key):  # the same order in every process
         syms = f.free_symbols & set(coords)
         if len(syms) != 1 or f.free_symbols - syms:
@@ -104,8 +115,64 @@ def _candidates(coords, angles, minor_factors):
         except (NotImplementedError, ValueError):
             continue
         if isinstance(vals, sp.FiniteSet) and 0 < len(vals) <= 4:
-            sources.setdefault(q, []).append(Singularity(f, 1, (q,), vals))
-            roots[q] += [v for v in vals if v not in roots[q]]
+            out.append((f, q, vals))
+    return out
+
+
+def _exact_angle(v) -> bool:
+    """Whether ``v`` is a rational multiple of π (sine and cosine exact and short)."""
+    return (v / sp.pi).is_Rational is True
+
+
+def costly_roots(A, coords, minor_factors, angles=None) -> tuple:
+    """The one-variable factors whose roots :func:`redundant_families` does not try on ``A``.
+
+    In a task matrix past :data:`MAX_IRRATIONAL_OPS` operations, a factor
+    of a turning joint with a root that is not a rational multiple of π
+    (an ``atan`` of a URDF's offsets, a nested radical) is left out, all
+    its roots with it: the exact proof of a family through such a root
+    substitutes quadratic irrationals into every entry and took minutes for
+    a 7-axis arm.
+
+    Returns
+    -------
+    tuple of Singularity
+        The factor with its roots, one per factor left out.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symkin.kinematics.redundant_families import costly_roots
+    >>> t = sp.Symbol("theta_4")
+    >>> f = 3*sp.sin(t) + 4*sp.cos(t)
+    >>> costly_roots(sp.Matrix([[f, sp.sin(t)]]), [t], [f, sp.sin(t)])   # small: every root is tried
+    ()
+    >>> big = sp.Matrix([[f, sum(sp.sin(k*t) for k in range(1, 90))]])
+    >>> [str(c) for c in costly_roots(big, [t], [f, sp.sin(t)])]
+    ['3*sin(theta_4) + 4*cos(theta_4) = 0  (theta_4 = -atan(4/3), pi - atan(4/3))']
+    """
+    if not _exact_only(A):
+        return ()
+    coords = tuple(coords)
+    angles = set(coords) if angles is None else set(angles)
+    return tuple(Singularity(f, 1, (q,), vals) for f, q, vals in _one_variable_roots(coords, angles, minor_factors)
+                 if q in angles and not all(_exact_angle(v) for v in vals))
+
+
+def _exact_only(A) -> bool:
+    """Whether families of ``A`` are tried only through roots that are rational multiples of π."""
+    return count_ops(sp.ImmutableMatrix(A)) > MAX_IRRATIONAL_OPS
+
+
+def _candidates(coords, angles, minor_factors, exact_only=False):
+    """Candidate values per joint: roots of one-variable factors (exact ones only if asked), axis-aligning values."""
+    roots = {q: [] for q in coords}
+    sources = {}
+    for f, q, vals in _one_variable_roots(coords, angles, minor_factors):
+        if exact_only and q in angles and not all(_exact_angle(v) for v in vals):
+            continue   # costly_roots: left out (see the module's notes)
+        sources.setdefault(q, []).append(Singularity(f, 1, (q,), vals))
+        roots[q] += [v for v in vals if v not in roots[q]]
     for q in coords:
         if q in angles:
             for f in (sp.sin(q), sp.cos(q)):
@@ -182,7 +249,7 @@ def redundant_families(A, coords, params=None, minor_factors=(), depth: int = 3,
     coords = tuple(coords)
     angles = set(coords) if angles is None else set(angles)
     evaluate = _numeric_matrix(A, coords, params)
-    roots, sources = _candidates(coords, angles, minor_factors)
+    roots, sources = _candidates(coords, angles, minor_factors, _exact_only(A))
     rng = np.random.default_rng(7)
     atoms = [(q, v) for q in coords for v in roots[q]]
     found: list[dict] = []

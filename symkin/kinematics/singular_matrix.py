@@ -66,7 +66,7 @@ def jacobian_singularities(J, task=None, rows=None, gram: bool = False, name: st
         method = "det" if A.rows == A.cols else "gram"
         return SingularSet(conds, task=names, method=method, determinant=d, dropped=dropped, description=how,
                            frame=J.frame)
-    from .redundant_families import redundant_families
+    from .redundant_families import costly_roots, redundant_families
 
     # a minor that is identically zero vanishes everywhere: rank is lost where the others vanish together
     found = [split_factors(m, coords, factored=True) for m in d if m != 0]
@@ -80,6 +80,11 @@ def jacobian_singularities(J, task=None, rows=None, gram: bool = False, name: st
     params = None if J.chain is None else J.chain.parameters
     fams = redundant_families(A, coords, params, factors, angles=angles)
     fams = tuple(f for f in fams if not any(c.factor in common for c in f.conditions))
+    skipped = costly_roots(A, coords, factors - common, angles)
+    if skipped:
+        how += ("; families through " + ", ".join(f"{c.factor} = 0" for c in skipped) + " not tried (roots "
+                "that are not rational multiples of pi: an exact proof would take minutes; test such "
+                "configurations numerically, with the rank of J.lambdify()(q))")
     det = gram_redundant(d) if gram else d
     return SingularSet(conds + fams, task=names, method="minors", determinant=det, exact=False,
                        description=how, minors=d, frame=J.frame)
