@@ -499,10 +499,9 @@ class SingularSet(Sequence):
         Factors of the determinant that can never vanish (see
         :func:`never_zero`), left out of the conditions.
     exact : bool
-        ``True`` when the items are the whole set (a factored determinant);
-        ``False`` for a redundant arm, where the set is the common zero set
-        of the minors and the items are the families derived in closed form
-        (each of them is singular; :meth:`minor_values` tests the rest).
+        ``True`` when the items are the whole set (a factored determinant); ``False`` for a
+        redundant arm, where the set is the common zero set of the minors and the items are the
+        families derived in closed form (each singular; :meth:`minor_values` tests the rest).
     description : str
         One line saying what was taken: the rows, and the frame they are
         described in (``in frame 2``) when their determinant differs from
@@ -510,6 +509,8 @@ class SingularSet(Sequence):
     frame : int or None
         The frame whose axes the task rows are components along (None for
         a plain matrix or a closed loop).
+    untried : tuple of Singularity
+        Factors of the minors no family was tried through (``costly_roots``).
 
     Examples
     --------
@@ -521,9 +522,12 @@ class SingularSet(Sequence):
     l_1*l_2*sin(theta_2)
     """
 
+    untried = ()   # (instances pickled before it existed)
+
     def __init__(self, items=(), *, task=(), method="det", determinant=None, dropped=(), exact=True,
-                 description="", minors=None, frame=None):
+                 description="", minors=None, frame=None, untried=()):
         self._items = tuple(items)
+        self.untried = tuple(untried)
         self.task = tuple(task)
         self.method = method
         self.determinant = determinant
@@ -582,6 +586,7 @@ class SingularSet(Sequence):
             lines.append("  dropped (never zero): " + ", ".join(sp.sstr(d) for d in self.dropped))
         if not self.exact:
             lines.append("  (the listed families are singular; the whole set is where all minors vanish)")
+        lines += [f"  not tried: families through {sp.sstr(c.factor)} = 0" for c in self.untried]
         return "\n".join(lines)
 
     def __repr__(self) -> str:

@@ -82,12 +82,12 @@ def jacobian_singularities(J, task=None, rows=None, gram: bool = False, name: st
     fams = tuple(f for f in fams if not any(c.factor in common for c in f.conditions))
     skipped = costly_roots(A, coords, factors - common, angles)
     if skipped:
-        how += ("; families through " + ", ".join(f"{c.factor} = 0" for c in skipped) + " not tried (roots "
-                "that are not rational multiples of pi: an exact proof would take minutes; test such "
-                "configurations numerically, with the rank of J.lambdify()(q))")
+        how += (f"; families through {len(skipped)} one-variable factor{'s' if len(skipped) > 1 else ''} of the "
+                "minors not tried (roots that are not rational multiples of pi: an exact proof would take "
+                "minutes; they are listed in untried: test such configurations numerically)")
     det = gram_redundant(d) if gram else d
     return SingularSet(conds + fams, task=names, method="minors", determinant=det, exact=False,
-                       description=how, minors=d, frame=J.frame)
+                       description=how, minors=d, frame=J.frame, untried=skipped)
 
 
 def dependent_note(J, A, names) -> str:

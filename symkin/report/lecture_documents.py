@@ -362,7 +362,7 @@ def _jacobian_sections(doc, chain, what, frame):
         C = compact_jacobian(chain)
         d = sing.determinant if sing.minors is None else sing.minors
         doc.paragraph(["From the Jacobian described in frame ", _frame(chain, C.frame), ": ",
-                       *_math_words(sing.description), "."])
+                       *_math_words(sing.description.split("; families through")[0]), "."])
         if isinstance(d, tuple):
             for k, m in enumerate(d, start=1):
                 doc.equation(r"\Delta_{%d}" % k, m)
@@ -371,6 +371,11 @@ def _jacobian_sections(doc, chain, what, frame):
         if sing.dropped:
             doc.paragraph(["Factors that never vanish (dropped): ",
                            *comma_parts(list(sing.dropped)), "."])
+        if sing.untried:
+            roots = [p for k, c in enumerate(sing.untried) for p in ([", "] if k else []) + [c.factor, " = 0"]]
+            doc.paragraph(["No family was tried through the roots of ", *roots,
+                           " (they are not rational multiples of ", sp.pi, ", and an exact proof would take "
+                           "minutes): test such configurations numerically."])
         condition_sections(doc, chain, sing)  # design and configurations apart, named from the geometry
         return
     f, n = tip_wrench(chain)  # f_x ... n_z, unless the robot has parameters of those names

@@ -49,6 +49,19 @@ def test_a_large_matrix_leaves_irrational_roots_out_and_names_them():
     assert not any(c.factor == f for fam in fams for c in fam.conditions)
 
 
+def test_a_large_matrix_names_its_untried_factor_in_the_singular_set_and_its_document():
+    from symkin.kinematics.singular_matrix import jacobian_singularities
+    from symkin.kinematics.singular_chain import _as_jacobian
+
+    t1, t2 = sp.symbols("theta_1 theta_2")
+    f = 3 * sp.sin(t1) + 4 * sp.cos(t1)
+    bulk = sp.Add(*[sp.cos(k * t1) * sp.sin(t2) for k in range(1, 40)])
+    s = jacobian_singularities(_as_jacobian(sp.Matrix([[1, 0, f], [0, sp.sin(t2), f + sp.sin(t2) * bulk]])))
+    assert [c.factor for c in s.untried] == [f]
+    assert "1 one-variable factor of the minors not tried" in s.description
+    assert robots.puma560().singularities().untried == ()
+
+
 def test_a_piece_past_the_factoring_bound_is_refused_with_the_numeric_route(monkeypatch):
     monkeypatch.setattr(determinants, "MAX_FACTOR_OPS", 5)
     with pytest.raises(SizeLimitError, match=r"puma560: the singular set is not derived in closed form .*factoring"
@@ -60,8 +73,12 @@ def test_a_piece_past_the_factoring_bound_is_refused_with_the_numeric_route(monk
 def test_xarm7_link_eef_says_which_families_it_left_out_and_the_rest_hold(rng):
     chain = from_urdf(_published("xarm_description/urdf/xarm7.urdf"), tip="link_eef")
     s = chain.singularities()
-    assert "not tried" in s.description and "atan" not in s.description   # the factor is named, not its roots
+    assert f"{len(s.untried)} one-variable factors of the minors not tried" in s.description
     assert "numerically" in s.description
+    assert len(s.untried) == 2               # theta_4's offset root and a nested radical; str() names each
+    for left in s.untried:
+        assert left.variables == (chain.coordinates[3],) and any(not (v / sp.pi).is_Rational for v in left.values)
+        assert f"not tried: families through {sp.sstr(left.factor)} = 0" in str(s)
     f = chain.jacobian(form="program").lambdify()
     coords = list(chain.coordinates)
     assert s.families
@@ -80,3 +97,14 @@ def test_so101_gram_determinant_stops_with_the_numeric_route():
     with pytest.raises(SizeLimitError, match=r"factoring: an expression of \d+ operations is past the bound of "
                                              r"3000.*look for singular configurations numerically"):
         chain.singularities()
+
+
+@pytest.mark.slow
+def test_the_document_of_xarm7_names_the_untried_factors_once():
+    from symkin.report import robot_derivation
+
+    chain = from_urdf(_published("xarm_description/urdf/xarm7.urdf"), tip="link_eef")
+    text = robot_derivation(chain, "singularities", constants="exact").to_text()
+    (line,) = [ln for ln in text.splitlines() if ln.startswith("No family was tried through the roots of ")]
+    assert line.count(" = 0") == 2 and "Eq(" not in line and "numerically" in line
+    assert "not tried" not in text.split("No family")[0]   # the description's own clause is not repeated
