@@ -31,8 +31,8 @@ _NAMES = {
     **dict.fromkeys(["count_ops_cse", "cse", "simplify", "trig_equal", "trig_reduce"], ".core.simplification"),
     **dict.fromkeys(["LectureLatexPrinter", "latex"], ".core.latex"),
     **dict.fromkeys(["AngularQuantity", "FrameVector", "MatrixResult", "ArrayResult"], ".core.results"),
-    **dict.fromkeys(["SingularFamily", "SingularSet", "Singularity", "never_zero", "singular_conditions"],
-                    ".core.singular_sets"),
+    **dict.fromkeys(["SingularFamily", "SingularSet", "Singularity", "singular_conditions"], ".core.singular_sets"),
+    "never_zero": ".core.vanishing",
     "Program": ".core.program",
     # errors
     **dict.fromkeys(["AxisError", "CompileError", "DHError", "InputError", "InputTypeError", "RobotFileError",

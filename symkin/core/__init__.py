@@ -16,7 +16,7 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "RANK_SAMPLES": ".determinants", "RANK_SEED": ".determinants", "Singularity": ".singular_sets",
     "Conjunction": ".singular_sets", "SingularFamily": ".singular_sets", "SingularSet": ".singular_sets",
     "singular_conditions": ".singular_sets", "split_factors": ".singular_sets",
-    "never_zero": ".singular_sets", "factors_of": ".singular_sets", "LectureLatexPrinter": ".latex",
+    "never_zero": ".vanishing", "factors_of": ".vanishing", "LectureLatexPrinter": ".latex",
     "SafeLatexPrinter": ".latex", "latex": ".latex", "quantity": ".latex", "escape_text": ".latex",
     "escape_math": ".latex", "name_latex": ".latex", "compact_index": ".latex", "as_printable": ".latex",
     "MatrixResult": ".results", "ArrayResult": ".results", "FrameVector": ".results",

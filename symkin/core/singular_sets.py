@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .determinants import block_det, factor_pieces, maximal_minors  # noqa: F401 (moved there; importable here)
+from .vanishing import canonical_factor, factors_of, never_zero  # noqa: F401 (factors_of: importable here)
 from .simplification import MAX_SIMPLIFY_OPS, check_size
 from ..errors import InputError
 from ..lazy import public
@@ -279,103 +280,6 @@ class SingularFamily(Conjunction):
         return text + (f"  [{self.reading}]" if self.reading else "")
 
 
-# ---------------------------------------------------------------------------
-# Factors that can or cannot vanish
-# ---------------------------------------------------------------------------
-
-def _term_kind(t):
-    """'const' (with value), 'nonneg' (≥ 0 everywhere), 'bounded' (|t| ≤ |c|) or None."""
-    c, rest = t.as_coeff_Mul()
-    if rest == 1:
-        return "const", c
-    bounded, nonneg = True, c > 0
-    for f in sp.Mul.make_args(rest):
-        base, e = f.as_base_exp()
-        if not (e.is_Integer and e > 0):
-            return None, c
-        if isinstance(base, (sp.sin, sp.cos)) and base.args[0].is_extended_real:
-            nonneg = nonneg and e % 2 == 0
-            continue
-        bounded = False
-        if not (base.is_nonnegative or (base.is_extended_real and e % 2 == 0)):
-            nonneg = False
-    if nonneg:
-        return "nonneg", c
-    if bounded:
-        return "bounded", abs(c)
-    return None, c
-
-
-def never_zero(f) -> bool:
-    """Whether ``f`` is non-zero for every real value of its symbols.
-
-    True for numbers other than zero, for expressions SymPy knows to be
-    positive or negative (declared-positive lengths), and for polynomials in
-    real symbols, sines and cosines whose constant exceeds what the bounded
-    (sine/cosine-only) terms can take away while every other term is a
-    square-like non-negative term: ``1 + l_2^2 s_2^2``, ``d_3^2 + 1``,
-    ``2 + sin x``. False means "may vanish", not "vanishes".
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from symkin.core.singular_sets import never_zero
-    >>> l2, d3, x = sp.symbols("l_2 d_3 x", real=True)
-    >>> never_zero(l2**2*sp.sin(x)**2 + 1), never_zero(-(d3**2 + 1)), never_zero(2 + sp.sin(x))
-    (True, True, True)
-    >>> never_zero(l2**2 + d3**2), never_zero(1 + l2*sp.sin(x)), never_zero(sp.sin(x))
-    (False, False, False)
-    """
-    f = sp.sympify(f)
-    if f.is_number:
-        return bool(f != 0)
-    if f.is_positive or f.is_negative:
-        return True
-    if not all(s.is_extended_real for s in f.free_symbols):
-        return False
-    e = sp.expand(f)
-    for g in (e, -e):
-        const, bound, ok = sp.S.Zero, sp.S.Zero, True
-        for t in sp.Add.make_args(g):
-            kind, c = _term_kind(t)
-            if kind == "const":
-                const += c
-            elif kind == "bounded":
-                bound += c
-            elif kind != "nonneg":
-                ok = False
-                break
-        if ok and (const - bound).is_positive:
-            return True
-    return False
-
-
-def _canonical_factor(f: sp.Expr) -> sp.Expr:
-    """Strip a leading sign so that ``-sin(b)`` and ``sin(b)`` are one factor."""
-    if f.could_extract_minus_sign():
-        return -f
-    return f
-
-
-def factors_of(d):
-    """``[(factor, power)]`` of a product already factored piece by piece (see :func:`symkin.core.determinants.factor_pieces`).
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> from symkin.core.singular_sets import factors_of
-    >>> x, y = sp.symbols("x y")
-    >>> factors_of(-2*x**2*(x + y))
-    [(x, 2), (x + y, 1)]
-    """
-    out = []
-    for f in sp.Mul.make_args(d):
-        base, e = f.as_base_exp()
-        if base.free_symbols:
-            out.append((base, int(e) if e.is_Integer else 1))
-    return out
-
-
 #: What to do where a singular set is too large to derive in closed form.
 NUMERIC_SEARCH = ("look for singular configurations numerically instead: the smallest singular value or the "
                   "manipulability (symkin.kinematics.statics.manipulability) of "
@@ -434,7 +338,7 @@ def split_factors(det, angles=None, factored: bool = False) -> tuple[tuple, tupl
     factors = factors_of(det) if factored else sp.factor_list(det)[1]
     out, dropped = [], []
     for f, m in factors:
-        f = _canonical_factor(f)
+        f = canonical_factor(f)
         if not f.free_symbols:
             continue
         if never_zero(f):
@@ -601,4 +505,4 @@ class SingularSet(Sequence):
     def _repr_latex_(self) -> str:
         return "$$%s$$" % self._lecture_latex()
 
-public(SingularFamily, SingularSet, Singularity, never_zero, singular_conditions)  # symkin.SingularFamily …: reprs and pickles name no internal module
+public(SingularFamily, SingularSet, Singularity, singular_conditions)  # symkin.SingularFamily …: reprs and pickles name no internal module

@@ -34,7 +34,7 @@ ISSUE_25_MODULES = (
     "kinematics/singular_chain.py", "kinematics/singular_matrix.py", "kinematics/singular_names.py",
     "kinematics/tool_tail.py", "model/constants.py", "model/tool.py", "numeric/c_linalg.py",
     "report/condition_notes.py", "report/singularity_sections.py", "report/urdf_documents.py",
-    "core/operations.py", "core/latex_names.py", "io/tool_text.py", "parallel/names.py", "cli/__init__.py",
+    "core/operations.py", "core/vanishing.py", "core/latex_names.py", "io/tool_text.py", "parallel/names.py", "cli/__init__.py",
     "cli/commands.py", "cli/robot_args.py", "cli/emission.py", "cli/usage.py",
 )
 
