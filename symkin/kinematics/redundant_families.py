@@ -48,6 +48,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import itertools
 
 import numpy as np
@@ -110,13 +111,21 @@ def _one_variable_roots(coords, angles, minor_factors):
         if len(syms) != 1 or f.free_symbols - syms:
             continue
         (q,) = syms
-        try:
-            vals = sp.solveset(f, q, sp.Interval.Lopen(-sp.pi, sp.pi) if q in angles else sp.S.Reals)
-        except (NotImplementedError, ValueError):
-            continue
-        if isinstance(vals, sp.FiniteSet) and 0 < len(vals) <= 4:
+        vals = _roots(f, q, q in angles)
+        if vals is not None:
             out.append((f, q, vals))
     return out
+
+
+@functools.lru_cache(maxsize=1024)
+def _roots(f, q, angle: bool):
+    """The at most four roots of ``f`` in ``q`` ((-π, π] for an angle), or None; kept, as the families and
+    :func:`costly_roots` both ask for the same factors."""
+    try:
+        vals = sp.solveset(f, q, sp.Interval.Lopen(-sp.pi, sp.pi) if angle else sp.S.Reals)
+    except (NotImplementedError, ValueError):
+        return None
+    return vals if isinstance(vals, sp.FiniteSet) and 0 < len(vals) <= 4 else None
 
 
 def _exact_angle(v) -> bool:
