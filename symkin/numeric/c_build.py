@@ -19,6 +19,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import logging
 import os
@@ -34,7 +35,8 @@ from ..errors import CompileError
 from .c_cache import (EXT_SUFFIX, NO_C, cache_dir, claim_temporary, load_open_file, open_cache, open_in, place,
                       read_all, remove_stale, short_path, unlink_quietly, verified, write_all, write_record)
 
-__all__ = ["CompileError", "C_FLAGS", "C_BLOCK", "compiler", "cache_dir", "extension_source", "load_extension"]
+__all__ = ["CompileError", "C_FLAGS", "C_BLOCK", "compiler", "cache_dir", "extension_source", "load_extension",
+           "numpy_include"]
 
 
 #: Flags for the C backend. -ffast-math lets GCC call glibc's vectorised
@@ -56,13 +58,19 @@ _EXT_TEMPLATE = r"""
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
+#ifdef SYMKIN_FAST_CALL
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+#endif
 
 #define N_IN {n_in}
 #define N_OUT {n_out}
 
 #define BLOCK {block}
 
-static inline void kernel(const double *restrict in, double *restrict out) {{
+/* One compiled copy, called by every path (eval, eval_cols, call): a configuration gives bitwise the same
+   result whichever way it came in, as -ffast-math may compile inlined copies differently. */
+static __attribute__((noinline)) void kernel(const double *restrict in, double *restrict out) {{
 {body}
 }}
 
@@ -150,42 +158,41 @@ static PyObject *eval_cols(PyObject *self, PyObject *const *args, Py_ssize_t nar
 }}
 #endif
 
-#if N_IN > 0
-/* One configuration given as its argument groups (q, q_dot, …): eval_parts(out, *parts), each part a
-   C-contiguous float64 array, their sizes summing to N_IN (the caller checks each group's length), read
-   in place into one input vector: no concatenation in Python for the one-state calls of a controller. */
-static PyObject *eval_parts(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {{
-    if (nargs < 2 || nargs > N_IN + 1) {{ PyErr_SetString(PyExc_TypeError, "eval_parts(out, *parts)"); return NULL; }}
-    Py_buffer by, b;
-    if (PyObject_GetBuffer(args[0], &by, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE | PyBUF_FORMAT) < 0) return NULL;
-    if (!by.format || strcmp(by.format, "d") != 0 || by.len != (Py_ssize_t)(sizeof(double) * N_OUT)) {{
-        PyBuffer_Release(&by);
-        PyErr_SetString(PyExc_TypeError, "out must be a float64 array of one result");
-        return NULL;
+#ifdef SYMKIN_FAST_CALL
+/* One configuration given as its N_GROUPS argument groups (q, q_dot, ...): call(*parts) returns the result as a
+   new float64 array of the function's shape (RESULT_SHAPE), allocated here. Each part must be an exact ndarray
+   (no subclass), float64 in native byte order, 1-D, of its group's length, C-contiguous and aligned; anything
+   else (lists, other dtypes, a batch, a strided slice, a wrong count) returns NotImplemented with no error set,
+   and the caller takes its general path, which converts what it can and raises its own clear errors. */
+static const Py_ssize_t group_length[N_GROUPS] = {{GROUP_LENGTHS}};
+static const npy_intp result_shape[] = {{RESULT_SHAPE}};
+
+static PyObject *call(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {{
+    if (nargs != N_GROUPS) Py_RETURN_NOTIMPLEMENTED;
+#if N_GROUPS == 1
+    const double *in = NULL;
+#else
+    double in[N_IN];  /* the groups' lengths sum to N_IN */
+    double *at = in;
+#endif
+    for (Py_ssize_t a = 0; a < N_GROUPS; a++) {{
+        PyObject *o = args[a];
+        if (!PyArray_CheckExact(o)) Py_RETURN_NOTIMPLEMENTED;
+        PyArrayObject *x = (PyArrayObject *)o;
+        if (PyArray_NDIM(x) != 1 || PyArray_DIM(x, 0) != group_length[a] || PyArray_TYPE(x) != NPY_DOUBLE
+                || !PyArray_ISCARRAY_RO(x))  /* C-contiguous, aligned, native byte order */
+            Py_RETURN_NOTIMPLEMENTED;
+#if N_GROUPS == 1
+        in = (const double *)PyArray_DATA(x);  /* read in place */
+#else
+        memcpy(at, PyArray_DATA(x), sizeof(double) * (size_t)group_length[a]);
+        at += group_length[a];
+#endif
     }}
-    double in[N_IN];
-    Py_ssize_t at = 0;
-    for (Py_ssize_t a = 1; a < nargs; a++) {{
-        if (PyObject_GetBuffer(args[a], &b, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) {{ PyBuffer_Release(&by); return NULL; }}
-        Py_ssize_t k = b.len / (Py_ssize_t)sizeof(double);
-        int bad = !b.format || strcmp(b.format, "d") != 0 || b.len % (Py_ssize_t)sizeof(double) != 0 || at + k > N_IN;
-        if (!bad) memcpy(in + at, b.buf, (size_t)b.len);
-        PyBuffer_Release(&b);
-        if (bad) {{
-            PyBuffer_Release(&by);
-            PyErr_SetString(PyExc_TypeError, "parts must be float64 arrays of N_IN values in all");
-            return NULL;
-        }}
-        at += k;
-    }}
-    if (at != N_IN) {{
-        PyBuffer_Release(&by);
-        PyErr_SetString(PyExc_TypeError, "parts must be float64 arrays of N_IN values in all");
-        return NULL;
-    }}
-    kernel(in, (double *)by.buf);
-    PyBuffer_Release(&by);
-    Py_RETURN_NONE;
+    PyObject *res = PyArray_SimpleNew(RESULT_NDIM, result_shape, NPY_DOUBLE);
+    if (res == NULL) return NULL;
+    kernel(in, (double *)PyArray_DATA((PyArrayObject *)res));
+    return res;
 }}
 #endif
 
@@ -283,8 +290,11 @@ static PyMethodDef methods[] = {{
 #if N_IN > 0
     {{"eval_cols", (PyCFunction)(void (*)(void))eval_cols, METH_FASTCALL,
       "eval_cols(out, n, *columns): evaluate a batch of n read from N_IN strided 1-D columns"}},
-    {{"eval_parts", (PyCFunction)(void (*)(void))eval_parts, METH_FASTCALL,
-      "eval_parts(out, *parts): evaluate one configuration given as its argument groups"}},
+#endif
+#ifdef SYMKIN_FAST_CALL
+    {{"call", (PyCFunction)(void (*)(void))call, METH_FASTCALL,
+      "call(*parts): one configuration's result as a new array, or NotImplemented for anything but exact "
+      "float64 vectors of the argument groups' lengths"}},
 #endif
 #ifdef SYMKIN_XLA_FFI
     {{"xla_handler", xla_capsule, METH_NOARGS, "the kernel as an XLA FFI handler (a PyCapsule)"}},
@@ -294,7 +304,12 @@ static PyMethodDef methods[] = {{
 
 static struct PyModuleDef module = {{PyModuleDef_HEAD_INIT, "{modname}", NULL, -1, methods}};
 
-PyMODINIT_FUNC PyInit_{modname}(void) {{ return PyModule_Create(&module); }}
+PyMODINIT_FUNC PyInit_{modname}(void) {{
+#ifdef SYMKIN_FAST_CALL
+    import_array();  /* returns NULL with an ImportError set if numpy's C API cannot be loaded */
+#endif
+    return PyModule_Create(&module);
+}}
 """
 
 
@@ -324,8 +339,54 @@ def compiler() -> str | None:
     return None
 
 
-def extension_source(n_in: int, n_out: int, body: str, block_body: str, xla_ffi: str | None = None
-                     ) -> tuple[str, str]:
+@functools.lru_cache(maxsize=None)
+def numpy_include() -> str | None:
+    """numpy's C header directory, or None where its headers are missing (cached).
+
+    Every C build gets it as an include directory; without it an
+    extension is built without its fast one-call entry (``call``), and
+    calls take the general path.
+
+    Returns
+    -------
+    str or None
+        ``numpy.get_include()`` if it holds ``numpy/arrayobject.h``.
+
+    Examples
+    --------
+    >>> import os
+    >>> from symkin.numeric.c_build import numpy_include
+    >>> d = numpy_include()
+    >>> d is None or os.path.isfile(os.path.join(d, "numpy", "arrayobject.h"))
+    True
+    """
+    import numpy
+
+    d = numpy.get_include()
+    return d if os.path.isfile(os.path.join(d, "numpy", "arrayobject.h")) else None
+
+
+def _fast_call_prefix(n_in: int, groups, shape) -> str:
+    """The defines that switch on ``call(*parts)``, or "" where it cannot be built (see :func:`extension_source`)."""
+    if groups is None or numpy_include() is None:
+        return ""
+    import numpy
+
+    groups = tuple(int(k) for k in groups)
+    shape = tuple(int(k) for k in shape)
+    if not groups or min(groups) < 1 or sum(groups) != n_in or min(shape, default=0) < 0:
+        raise ValueError(f"argument groups {groups} must be positive lengths summing to {n_in}, "
+                         f"and the result's shape {shape} non-negative")
+    return (f"/* fast one-call entry, built against numpy {numpy.__version__} */\n"
+            "#define SYMKIN_FAST_CALL 1\n"
+            f"#define N_GROUPS {len(groups)}\n"
+            f"#define GROUP_LENGTHS {', '.join(map(str, groups))}\n"
+            f"#define RESULT_NDIM {len(shape)}\n"
+            f"#define RESULT_SHAPE {', '.join(map(str, shape)) or '1  /* unused: a 0-d result */'}\n")
+
+
+def extension_source(n_in: int, n_out: int, body: str, block_body: str, xla_ffi: str | None = None,
+                     groups=None, shape=None) -> tuple[str, str]:
     """The module name and C source of an extension with ``eval(x, out)``.
 
     Parameters
@@ -343,12 +404,29 @@ def extension_source(n_in: int, n_out: int, body: str, block_body: str, xla_ffi:
         PyCapsule for ``jax.ffi.register_ffi_target``); the string (jaxlib's
         version) goes into the source, so another jaxlib gets its own
         module. Compile with ``include_dirs=[jax.ffi.include_dir()]``.
+    groups : sequence of int, optional
+        The lengths of the function's argument groups (``(6, 6, 6)`` for
+        ``tau(q, q_dot, q_ddot)``), summing to ``n_in``: also export
+        ``call(*parts)``, which returns one configuration's result as a new
+        float64 array of ``shape``, or ``NotImplemented`` (no error set)
+        unless it gets exactly one exact, aligned, C-contiguous float64
+        vector of each group's length. Needs numpy's headers
+        (:func:`numpy_include`); without them the module has no ``call``.
+        numpy's version goes into the source, so a module cached for
+        another numpy is never loaded.
+    shape : tuple of int, optional
+        The shape of one result (default ``(n_out,)``), for ``call``.
 
     Returns
     -------
     (name, source) : tuple of str
         ``name`` is ``_symkin_`` and a hash of the source, the flags and the
         Python version: equal inputs give equal names.
+
+    Raises
+    ------
+    ValueError
+        ``groups`` that do not sum to ``n_in``, or a negative ``shape``.
 
     Examples
     --------
@@ -359,9 +437,12 @@ def extension_source(n_in: int, n_out: int, body: str, block_body: str, xla_ffi:
     True
     >>> extension_source(1, 1, "    out[0] = 2*in[0];", block)[0] == name
     True
+    >>> extension_source(1, 1, "    out[0] = 2*in[0];", block, groups=(1,))[0] != name
+    True
     """
     template = _EXT_TEMPLATE.format(n_in=n_in, n_out=n_out, body=body, block_body=block_body,
                                     block=C_BLOCK, modname="@MODNAME@")
+    template = _fast_call_prefix(n_in, groups, (n_out,) if shape is None else shape) + template
     if xla_ffi is not None:
         template = f"/* XLA FFI handler for jaxlib {xla_ffi} */\n#define SYMKIN_XLA_FFI 1\n" + template
     digest = hashlib.sha256((template + " ".join(C_FLAGS) + " two-step" + sys.version).encode()).hexdigest()[:16]
@@ -391,6 +472,7 @@ def _compile(d: str, dfd: int, modname: str, source: str, include_dirs=()) -> tu
             raise CompileError(f"cannot write the C source to a temporary directory ({tempfile.gettempdir()!r}: "
                                f"{exc.strerror or exc}); set TMPDIR to a writable directory, or {NO_C}") from None
         include = sysconfig.get_paths()["include"]
+        include_dirs = [*include_dirs, *([numpy_include()] if numpy_include() else [])]  # the XLA build's too
         obj = modname + ".o"
         steps = ([cc, *C_COMPILE_FLAGS, f"-I{include}", *(f"-I{i}" for i in include_dirs), "-c", src, "-o", obj],
                  [cc, *C_LINK_FLAGS, obj, "-o", out, "-lm"])
@@ -471,7 +553,8 @@ def load_extension(modname: str, source: str, directory=None, include_dirs=()):
     directory : str, optional
         The cache directory (default: :func:`cache_dir`).
     include_dirs : sequence of str, optional
-        Further header directories for the compiler (the XLA FFI headers).
+        Further header directories for the compiler (the XLA FFI headers);
+        numpy's (:func:`numpy_include`) is always added.
 
     Returns
     -------

@@ -35,7 +35,11 @@ shape. Backends:
     directly, anything else (six columns of a batch, ``f(*Q.T)``; reversed
     or sliced rows; Fortran order; scalars broadcast against arrays) as
     one pointer and stride per scalar input, gathered block by block
-    inside the kernel, with no packed copy of the batch.
+    inside the kernel, with no packed copy of the batch. One
+    configuration given as exact float64 vectors of its argument groups
+    (``tau(q, q_dot, q_ddot)``, ``M(q)``) is checked, evaluated and its
+    result allocated in C, in one call of the module's ``call(*parts)``;
+    anything else takes the general path.
 ``"c-or-numpy"``
     ``"c"`` where it works, else ``"numpy"``: the function's ``backend``
     says which one it got and ``fallback_reason`` why it fell back.
@@ -226,10 +230,9 @@ class NumericFunction:
         elif backend == "c":
             self._module, self.source = build_c(self)
         self.backend = backend
-        #: the argument groups' shapes ``((6,), (6,), (6,))`` where one call can go straight to the kernel
-        self._parts = tuple((k,) for k in self._vec_lengths) if (
-            backend == "c" and self._vec_lengths is not None and self.n_inputs) else None
-        self._eval_parts = self._module.eval_parts if self._parts is not None else None
+        #: the module's ``call(*parts)``: one configuration given as its vector argument groups, straight to the
+        #: kernel, the result allocated in C; None for numpy, a scalar argument or without numpy's headers
+        self._fast = getattr(self._module, "call", None) if backend == "c" else None
         if backend == "numpy":
             sub = dict(zip(flat, dummies))
             statements = ([(v, e.xreplace(sub)) for v, e in reps], [e.xreplace(sub) for e in reduced])
@@ -345,21 +348,14 @@ class NumericFunction:
         return out
 
     def __call__(self, *values, out=None):
-        parts = self._parts
-        if parts is not None and out is None and len(values) == len(parts):
-            # one configuration as its argument groups (q, q_dot, …), each a float64 vector: the kernel reads
-            # them in place (no concatenation), the leanest call a controller makes; anything else (lists, a
-            # batch, a strided slice the kernel refuses) takes the general path below
-            try:
-                for v, k in zip(values, parts):
-                    if v.shape != k or v.dtype is not _F64:
-                        break
-                else:
-                    res = np.empty(self.shape)
-                    self._eval_parts(res, *values)
-                    return res
-            except (AttributeError, BufferError, TypeError, ValueError):   # numpy: "not C-contiguous"
-                pass
+        if out is None and self._fast is not None:
+            # one configuration as its argument groups (q, q_dot, …), each an exact float64 vector of its
+            # length: checked, evaluated and allocated in C, the leanest call a controller makes. Anything
+            # else comes back as NotImplemented and takes the general path below (conversions, batches,
+            # broadcasting and its clear errors).
+            res = self._fast(*values)
+            if res is not NotImplemented:
+                return res
         x = values[0] if len(values) == 1 else None
         one = self._one_seq
         if (x is None and self._vec_lengths is not None and len(values) == len(self._vec_lengths)
@@ -389,7 +385,7 @@ class NumericFunction:
                 and x.shape[-1:] == self._last and x.flags.c_contiguous):
             S = x.shape[:-1]  # fast path: one float64 array, already packed
         elif self.backend == "c" and self.n_inputs and self.n_outputs and not (
-                one and np.ndim(values[0]) <= 1):  # a batch (or a mix) as it lies: strided columns
+                one and x is not None and np.ndim(x) <= 1):  # a batch (or a mix) as it lies: strided columns
             return self._strided(values, out)
         else:
             x = self._pack(values)
@@ -566,9 +562,36 @@ def c_block_body(symbols, entries, block: int, n_in: int, n_out: int, indent="  
 
 
 def build_c(fn, xla_ffi=None, include_dirs=()):
+    """The C extension of ``fn`` (a :class:`NumericFunction`) and its source: built, or loaded from the cache.
+
+    Where every argument is a sequence of symbols the module also has the
+    fast one-call entry ``call(*parts)`` (see
+    :func:`symkin.numeric.c_build.extension_source`).
+
+    Parameters
+    ----------
+    fn : NumericFunction
+        Its symbols, entries, statements, argument spec and shape.
+    xla_ffi : str, optional
+        jaxlib's version: also export the kernel as an XLA FFI handler.
+    include_dirs : sequence of str, optional
+        Further header directories (the XLA FFI headers).
+
+    Returns
+    -------
+    (module, source)
+        The loaded extension module and its C source.
+
+    Raises
+    ------
+    CompileError
+        No compiler, a failed compilation or an unusable cache.
+    """
     body = c_kernel_body(fn.symbols, fn.entries, cse=fn.cse)
     block_body = c_block_body(fn.symbols, fn.entries, C_BLOCK, fn.n_inputs, fn.n_outputs, cse=fn.cse)
-    modname, source = extension_source(fn.n_inputs, fn.n_outputs, body, block_body, xla_ffi=xla_ffi)
+    groups = tuple(k for _, k in fn.spec) if fn.spec and all(k is not None for _, k in fn.spec) else None
+    modname, source = extension_source(fn.n_inputs, fn.n_outputs, body, block_body, xla_ffi=xla_ffi,
+                                       groups=groups, shape=fn.shape)
     return load_extension(modname, source, include_dirs=include_dirs), source
 
 
