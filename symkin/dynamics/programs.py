@@ -14,10 +14,13 @@ frame ``j`` (``{}^{j-1}T_j = (R, P)``, ``ẑ`` the joint axis in {j}):
 then inwards ``f_j = F_j + R f_{j+1}``, ``n_j = N_j + R n_{j+1} + P × R f_{j+1}``
 and ``τ_j = ẑᵀ n_j`` (or ``ẑᵀ f_j``), gravity entering as ``a_0 = −g``.
 Only the entries of ``U`` that are used are named (the program keeps only
-what its outputs need). Fixed frames are lumped into the moving frame they
-ride on (:meth:`symkin.model.inertia.Body.moved` and ``+``), so they cost
-nothing; a joint ``θ = c q + o`` (mimic, DH ``θ = −q``) adds ``c`` times its
-effort to its coordinate (``θ̇ = c q̇``).
+what its outputs need). ``J ω̇ + ω × (J ω)`` is written with ``U``'s
+entries (``XX ω̇_x − XY U_31 + XZ U_21 + YZ (U_22 − U_33) + (ZZ − YY) ω_y ω_z``
+and cyclically): 33 operations for a general body where ``J ω`` first
+takes 42. Fixed frames are lumped into the moving frame they ride on
+(:meth:`symkin.model.inertia.Body.moved` and ``+``), so they cost nothing;
+a joint ``θ = c q + o`` (mimic, DH ``θ = −q``) adds ``c`` times its effort
+to its coordinate (``θ̇ = c q̇``).
 
 The same recursion at ``q̈ = 0`` gives ``h(q, q̇) = C q̇ + g``. ``M(q)`` is
 built by composite bodies instead (Walker and Orin's method 3, the
@@ -130,13 +133,33 @@ class _Namer:
     def one(self, e, hint):
         """``e`` named, or ``-e`` if that is cheaper (``-u`` then costs nothing inside the sums it enters)."""
         e = sp.expand(e)
-        if not e.is_Atom and sp.count_ops(-e) < sp.count_ops(e):
+        if _cheaper_negated(e):
             return -self.b.name(-e, hint)
         return self.b.name(e, hint)
 
 
+def _cheaper_negated(e) -> bool:
+    """Whether ``-e`` is written with fewer operations than ``e`` (as ``sympy.count_ops`` counts them): a
+    negative product, or a sum of negative terms only (``-x - y`` costs a minus more than ``x + y``; any other
+    sum costs the same either way). Structural: counting both would take a third of the derivation's time."""
+    if e.is_Mul:
+        return _negative(e)
+    if e.is_Add:
+        return all(_negative(t) for t in e.args)
+    return False
+
+
+def _negative(t) -> bool:
+    """A negative number, or a product with a negative numeric coefficient."""
+    c = t.args[0] if t.is_Mul else t
+    return bool(c.is_Number and c.is_extended_negative)
+
+
 def _U(nm, w, wd, j):
-    """``[ω̇]× + [ω]×[ω]×`` (3 × 3), each entry named when it is not trivial."""
+    """``[ω̇]× + [ω]×[ω]×`` (3 × 3), each entry named when it is not trivial, and the products ``ω_a ω_b``.
+
+    Returns ``(U, products)``, ``products[a, b]`` (``a < b``) the named ``ω_a ω_b``.
+    """
     wx, wy, wz = w
     dx, dy, dz = wd
     sq = [nm.one(e * e, f"w{j}{'xyz'[k]}2") if e != 0 else 0 for k, e in enumerate(w)]
@@ -145,7 +168,36 @@ def _U(nm, w, wd, j):
     rows = [[-(sq[1] + sq[2]), pr[0, 1] - dz, pr[0, 2] + dy],
             [pr[0, 1] + dz, -(sq[0] + sq[2]), pr[1, 2] - dx],
             [pr[0, 2] - dy, pr[1, 2] + dx, -(sq[0] + sq[1])]]
-    return [[nm.one(rows[r][c], f"U{j}_{r + 1}{c + 1}") for c in range(3)] for r in range(3)]
+    return [[nm.one(rows[r][c], f"U{j}_{r + 1}{c + 1}") for c in range(3)] for r in range(3)], pr
+
+
+def _moment(nm, J, w, wd, U, pr, j):
+    r"""``J ω̇ + ω × (J ω)`` written with ``U``'s entries (fewer operations than ``J ω`` first).
+
+    With ``J = [[XX, XY, XZ], [XY, YY, YZ], [XZ, YZ, ZZ]]``, for instance
+
+    .. math:: (J ω̇ + ω × J ω)_x = XX\,ω̇_x − XY\,U_{31} + XZ\,U_{21} + YZ\,(U_{22} − U_{33}) + (ZZ − YY)\,ω_y ω_z,
+
+    and cyclically (``U_22 − U_33 = ω_y² − ω_z²``): five products a component
+    where ``J ω`` and the cross product take eight; a zero entry of ``J`` (a principal or numeric body)
+    drops its term, and ``ZZ − YY`` of numbers is one number.
+    """
+    if U is None:
+        return _Z3
+    out = []
+    # (a, b, c) cyclic: component a, as the x row above with x, y, z -> a, b, c
+    for a, b, c in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+        lo, hi = min(b, c), max(b, c)
+        diff = J[c][c] - J[b][b]
+        d = sp.expand(diff)
+        if d != 0 and not d.is_number and not d.is_Atom:
+            d = nm.one(d, f"J{j}_{'xyz'[c]}{'xyz'[b]}")
+        usq = U[b][b] - U[c][c]   # ω_b² − ω_c²
+        e = (J[a][a] * wd[a] - J[a][b] * U[c][a] + J[a][c] * U[b][a]
+             + (J[b][c] * nm.one(usq, f"W{j}_{'xyz'[b]}{'xyz'[c]}") if J[b][c] != 0 else 0)
+             + (d * pr[lo, hi] if d != 0 else 0))
+        out.append(e)
+    return tuple(out)
 
 
 def _U_mul(U, v):
@@ -174,14 +226,14 @@ def _recursion(chain, nm, frames, qd, qdd, gravity):
         else:
             w, wd = wi, nm.vec(wdi, f"wd_{j}")
             a = nm.vec(_add(a, _scale(th_dd, u), _scale(2 * th_d, _cross(w, u))), f"a_{j}")
-        U = _U(nm, w, wd, j) if any(e != 0 for e in w + wd) else None
-        out.append((w, wd, a, U))
+        U, pr = _U(nm, w, wd, j) if any(e != 0 for e in w + wd) else (None, None)
+        out.append((w, wd, a, U, pr))
     coords = list(chain.coordinates)
     tau = [sp.S.Zero] * len(coords)
     f = n = _Z3
     for j in range(len(frames), 0, -1):
         fr = frames[j - 1]
-        w, wd, a, U = out[j - 1]
+        w, wd, a, U, pr = out[j - 1]
         F = N = _Z3
         body = fr.body
         if body is not None:
@@ -191,8 +243,8 @@ def _recursion(chain, nm, frames, qd, qdd, gravity):
             F = _scale(m, a)
             if U is not None:
                 F = _add(F, _U_mul(U, h))
-            Jw = nm.vec(_r(J, w), f"Jw_{j}")
-            N = _add(_r(J, wd), _cross(w, Jw), _cross(h, a))
+            J = tuple(tuple(J[r, c] for c in range(3)) for r in range(3))
+            N = _add(_moment(nm, J, w, wd, U, pr, j), _cross(h, a))
         if j < len(frames):
             nxt = frames[j]
             fR = nm.vec(_r(nxt.R, f), f"fr_{j + 1}")
@@ -383,7 +435,7 @@ def inverse_dynamics_program(chain, friction: bool = True, progress: Callable | 
     _progress(progress, 1, 1)
     groups = (coords, tuple(chain.rates), _accelerations(chain))
     return Program(nm.b.assignments, sp.Matrix(tau), sum(groups, ()), "tau", None, chain.name,
-                   parameters=chain.parameters, arg_groups=groups)
+                   parameters=chain.parameters, arg_groups=groups, share=False)
 
 
 def mass_matrix_program(chain, progress: Callable | None = None) -> Program:
@@ -454,7 +506,7 @@ def gravity_program(chain, progress: Callable | None = None) -> Program:
     _progress(progress, 1, 1)
     coords = tuple(chain.coordinates)
     return Program(nm.b.assignments, sp.Matrix(g), coords, "g", None, chain.name, parameters=chain.parameters,
-                   arg_groups=(coords,))
+                   arg_groups=(coords,), share=False)
 
 
 def nonlinear_effects_program(chain, progress: Callable | None = None) -> Program:
@@ -481,4 +533,4 @@ def nonlinear_effects_program(chain, progress: Callable | None = None) -> Progra
     _progress(progress, 1, 1)
     groups = (coords, tuple(chain.rates))
     return Program(nm.b.assignments, sp.Matrix(h), sum(groups, ()), "h", None, chain.name,
-                   parameters=chain.parameters, arg_groups=groups)
+                   parameters=chain.parameters, arg_groups=groups, share=False)
