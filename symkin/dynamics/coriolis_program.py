@@ -11,7 +11,7 @@ intermediate ``u = f(…)`` gets its derivative ``du = Σ ∂f/∂x dx`` as a
 named statement (zeros folded), once along ``q̇`` for ``Ṁ`` and once per
 coordinate for ``∂p/∂q``. So the program is ``n + 1`` times the size of
 ``M``'s (O(n³) for the composite-body ``M``'s O(n²): the PUMA 560's 1,729
-operations against τ's 650), and ``Ṁ − 2C = ∂pᵀ/∂q − ∂p/∂q`` is
+operations against τ's 609), and ``Ṁ − 2C = ∂pᵀ/∂q − ∂p/∂q`` is
 skew-symmetric by construction.
 
 References
