@@ -370,4 +370,34 @@ class SerialChain(ChainModel):
         return forward_dynamics(self, backend, form, params, friction, method)
 
 
+    # -- identification (issue 27): the regressor, base parameters -----------------------------------------
+    def regressor(self, form: str = "auto", order: str = "khalil", friction=False, armature: bool = False,
+                  symbolic_inertia: bool = False, progress=None):
+        """The regressor ``Y(q, q̇, q̈)`` with ``τ = Y π``; see :func:`symkin.dynamics.regressor.regressor`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().with_inertia("symbolic").regressor().shape
+        (2, 20)
+        """
+        from .dynamics.regressor import regressor
+
+        return regressor(self, form, order, friction, armature, symbolic_inertia, progress)
+
+    def standard_parameters(self, order: str = "khalil", friction=False, armature: bool = False,
+                            symbolic_inertia: bool = False):
+        """The parameters ``π`` of :meth:`regressor` and their names; see
+        :func:`symkin.dynamics.regressor.standard_parameters`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().with_inertia("symbolic").standard_parameters().names[:3]
+        ('XX_1', 'XY_1', 'XZ_1')
+        """
+        from .dynamics.regressor import standard_parameters
+
+        return standard_parameters(self, order, friction, armature, symbolic_inertia)
+
 public(SerialChain)  # symkin.SerialChain: reprs and pickles name no internal module

@@ -4,7 +4,8 @@ Free functions of the chain model, above :mod:`symkin.kinematics` in the layers:
 :mod:`~symkin.dynamics.recursion` (the Newton–Euler recursion, once for every
 form), :mod:`~symkin.dynamics.equations` (τ, M, C, g, energies, friction),
 :mod:`~symkin.dynamics.lagrange` (M from the bodies' Jacobians),
-:mod:`~symkin.dynamics.results` (the result class).
+:mod:`~symkin.dynamics.results` (the result class), :mod:`~symkin.dynamics.regressor`
+(``τ = Y π``), :mod:`~symkin.dynamics.identification` (excitation, least squares).
 """
 
 from ..lazy import attach
@@ -15,4 +16,6 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "friction_torques": ".equations", "kinetic_energy": ".equations", "potential_energy": ".equations",
     "christoffel_symbols": ".equations", "equations_of_motion": ".equations", "EquationsOfMotion": ".equations",
     "DynamicsMatrix": ".results", "com_mass_matrix": ".lagrange", "spatial_inertia": ".lagrange",
+    "regressor": ".regressor", "standard_parameters": ".regressor", "StandardParameters": ".regressor",
+    "RegressorMatrix": ".regressor",
 })

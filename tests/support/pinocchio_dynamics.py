@@ -59,6 +59,9 @@ def gravity_numbers(chain):
 
 def _inertia(body):
     m = float(body.mass)
+    if m == 0:   # a massless body may still turn with inertia (the PUMA's link 1: AKB give only its I_zz)
+        I = np.array([[float(body.origin_inertia[i, j]) for j in range(3)] for i in range(3)])
+        return pin.Inertia(0.0, np.zeros(3), I)
     c = np.array([float(e) for e in body.com])
     I = np.array([[float(body.inertia[i, j]) for j in range(3)] for i in range(3)])
     return pin.Inertia(m, c, I)
@@ -88,7 +91,7 @@ def build_dynamics_model(chain):
             parent = model.addJoint(parent, jm, placement * pre, f"joint_{i}")
             placement = post
             rows.append((coords.index(q), c))
-        if body is not None and body.mass != 0:
+        if body is not None and not body.is_massless:
             model.appendBodyToJoint(parent, _inertia(body), placement)
     G = np.zeros((model.nv, chain.dof))
     for j, (k, c) in enumerate(rows):
