@@ -370,6 +370,34 @@ class SerialChain(ChainModel):
         return forward_dynamics(self, backend, form, params, friction, method)
 
 
+    def inverse_dynamics_derivatives(self, form: str = "auto", friction: bool = True, progress=None):
+        """``[∂τ/∂q | ∂τ/∂q̇]`` (n × 2n); see :func:`symkin.dynamics.derivatives.inverse_dynamics_derivatives`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().with_inertia("symbolic").inverse_dynamics_derivatives().shape
+        (2, 4)
+        """
+        from .dynamics.derivatives import inverse_dynamics_derivatives
+
+        return inverse_dynamics_derivatives(self, form, friction, progress)
+
+    def forward_dynamics_derivatives(self, backend: str = "numpy", params=None, friction: bool = True,
+                                     form: str = "auto"):
+        """``(q, q̇, τ) ↦ (∂q̈/∂q, ∂q̈/∂q̇, M⁻¹)``; see
+        :func:`symkin.dynamics.derivatives.forward_dynamics_derivatives`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r, with_published_inertia
+        >>> with_published_inertia(planar_2r()).forward_dynamics_derivatives().dof
+        2
+        """
+        from .dynamics.derivatives import forward_dynamics_derivatives
+
+        return forward_dynamics_derivatives(self, backend, params, friction, form)
+
     # -- identification (issue 27): the regressor, base parameters -----------------------------------------
     def regressor(self, form: str = "auto", order: str = "khalil", friction=False, armature: bool = False,
                   symbolic_inertia: bool = False, progress=None):

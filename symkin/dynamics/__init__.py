@@ -5,7 +5,8 @@ Free functions of the chain model, above :mod:`symkin.kinematics` in the layers:
 form), :mod:`~symkin.dynamics.equations` (τ, M, C, g, energies, friction),
 :mod:`~symkin.dynamics.lagrange` (M from the bodies' Jacobians),
 :mod:`~symkin.dynamics.results` (the result class), :mod:`~symkin.dynamics.regressor`
-(``τ = Y π``), :mod:`~symkin.dynamics.identification` (excitation, least squares).
+(``τ = Y π``), :mod:`~symkin.dynamics.derivatives` (∂τ/∂q, ∂τ/∂q̇, ∂q̈/∂q, …),
+:mod:`~symkin.dynamics.identification` (excitation, least squares).
 """
 
 from ..lazy import attach
@@ -18,4 +19,6 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "DynamicsMatrix": ".results", "com_mass_matrix": ".lagrange", "spatial_inertia": ".lagrange",
     "regressor": ".regressor", "standard_parameters": ".regressor", "StandardParameters": ".regressor",
     "RegressorMatrix": ".regressor",
+    "inverse_dynamics_derivatives": ".derivatives", "forward_dynamics_derivatives": ".derivatives",
+    "DynamicsDerivatives": ".derivatives", "ForwardDynamicsDerivatives": ".derivatives",
 })
