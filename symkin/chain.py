@@ -428,4 +428,19 @@ class SerialChain(ChainModel):
 
         return standard_parameters(self, order, friction, armature, symbolic_inertia)
 
+    def base_parameters(self, method: str = "auto", samples=None, tol=None, seed: int = 0, friction: bool = False,
+                        armature: bool = False):
+        """The base inertial parameters ``π_b = K π``, ``Y_b = Y B``; see
+        :func:`symkin.dynamics.base_parameters.base_parameters`.
+
+        Examples
+        --------
+        >>> from symkin.robots import planar_2r
+        >>> planar_2r().base_parameters().rank
+        4
+        """
+        from .dynamics.base_parameters import base_parameters
+
+        return base_parameters(self, method, samples, tol, seed, friction, armature)
+
 public(SerialChain)  # symkin.SerialChain: reprs and pickles name no internal module

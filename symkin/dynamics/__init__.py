@@ -5,7 +5,8 @@ Free functions of the chain model, above :mod:`symkin.kinematics` in the layers:
 form), :mod:`~symkin.dynamics.equations` (τ, M, C, g, energies, friction),
 :mod:`~symkin.dynamics.lagrange` (M from the bodies' Jacobians),
 :mod:`~symkin.dynamics.results` (the result class), :mod:`~symkin.dynamics.regressor`
-(``τ = Y π``), :mod:`~symkin.dynamics.derivatives` (∂τ/∂q, ∂τ/∂q̇, ∂q̈/∂q, …),
+(``τ = Y π``), :mod:`~symkin.dynamics.base_parameters` (``π_b = K π``),
+:mod:`~symkin.dynamics.derivatives` (∂τ/∂q, ∂τ/∂q̇, ∂q̈/∂q, …),
 :mod:`~symkin.dynamics.identification` (excitation, least squares).
 """
 
@@ -21,4 +22,5 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "RegressorMatrix": ".regressor",
     "inverse_dynamics_derivatives": ".derivatives", "forward_dynamics_derivatives": ".derivatives",
     "DynamicsDerivatives": ".derivatives", "ForwardDynamicsDerivatives": ".derivatives",
+    "base_parameters": ".base_parameters", "BaseParameters": ".base_parameters",
 })

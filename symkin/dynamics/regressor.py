@@ -19,10 +19,11 @@ A joint ``θ = c q + o`` adds ``c`` times its row to its coordinate's row.
 Bodies on fixed frames are lumped into the moving frame they ride on (as
 the inverse dynamics do), so ``π_j`` is the lumped body's parameters: for
 ``with_inertia("symbolic")`` on a chain whose joint frames are its frames
-(DH rows) just ``XX_j … M_j``, else combinations of them. Drive columns per
-coordinate ``k`` follow the links': rotor inertia ``N² I_a`` as one
-parameter (column ``q̈_k``), viscous ``F_v`` (``q̇_k``), Coulomb ``F_c``
-(``sign q̇_k``), offset (``1``).
+(DH rows) just ``XX_j … M_j``, else combinations of them. The drive
+columns follow the links', in :func:`symkin.dynamics.base_parameters.base_parameters`'
+order: the rotor inertias ``Ia_1 … Ia_n`` (``N² I_a`` as one parameter,
+column ``q̈_k``), then per coordinate ``k`` viscous ``F_v`` (``q̇_k``),
+Coulomb ``F_c`` (``sign q̇_k``) and, when named, a constant offset (``1``).
 
 References
 ----------
@@ -44,7 +45,7 @@ from ..core.program import Program
 from ..errors import InertiaError, InputError
 from ..model.inertia import STANDARD_NAMES
 from .equations import dynamics_form
-from .programs import (_Z3, _Namer, _U, _add, _cross, _frames, _progress, _r, _rt, _scale, _U_mul, fold)
+from .programs import (_Z3, _Namer, _U, _add, _cross, _frames, _progress, _rt, _scale, _U_mul, fold)
 from .recursion import joint_rates
 from .results import DynamicsMatrix
 
@@ -99,8 +100,8 @@ def _order(order):
 
 def _friction(friction) -> tuple:
     """The friction terms asked for, in :data:`FRICTION_MODELS` order."""
-    if friction is True:
-        return tuple(FRICTION_MODELS)
+    if friction is True:   # the friction model F_v q̇ + F_c sign q̇; a constant offset only when named
+        return ("viscous", "coulomb")
     if friction is False or friction is None:
         return ()
     names = (friction,) if isinstance(friction, str) else tuple(friction)
@@ -138,20 +139,22 @@ def _model(chain, symbolic_inertia: bool, numeric_ok: bool):
 
 
 def _drive_parameters(chain, terms, armature):
-    """``(values, names, kinds)`` of the drive columns, per coordinate: the chain's drive's values, or fresh
-    symbols ``Ia_k``, ``Fv_k``, ``Fc_k``, ``Fo_k`` for a coordinate without a drive."""
+    """``(values, names, kinds)`` of the drive columns: ``Ia_1 … Ia_n``, then ``Fv_k, Fc_k, Fo_k`` per coordinate
+    (those asked for); the chain's drive's values, or fresh symbols for a coordinate without a drive."""
     drives = getattr(chain, "drives", None) or (None,) * chain.dof
-    kinds = (("armature",) if armature else ()) + terms
     fields = {"armature": ("armature", "Ia"), "viscous": ("viscous", "Fv"), "coulomb": ("coulomb", "Fc"),
               "offset": ("offset", "Fo")}
     vals, names, out_kinds = [], [], []
-    for k, d in enumerate(drives, start=1):
-        for kind in kinds:
-            attr, prefix = fields[kind]
-            v = None if d is None else sp.sympify(getattr(d, attr))
-            vals.append(v if v is not None else sp.Symbol(f"{prefix}_{k}", real=True))
-            names.append(f"{prefix}_{k}")
-            out_kinds.append((k - 1, kind))
+    # the rotor inertias of all joints first, then each joint's friction terms (base_parameters' order)
+    blocks = ([[("armature",)] * len(drives)] if armature else []) + [[terms] * len(drives)]
+    for block in blocks:
+        for k, (d, kinds) in enumerate(zip(drives, block), start=1):
+            for kind in kinds:
+                attr, prefix = fields[kind]
+                v = None if d is None else sp.sympify(getattr(d, attr))
+                vals.append(v if v is not None else sp.Symbol(f"{prefix}_{k}", real=True))
+                names.append(f"{prefix}_{k}")
+                out_kinds.append((k - 1, kind))
     return vals, names, out_kinds
 
 
@@ -185,10 +188,13 @@ def standard_parameters(chain, order: str = "khalil", friction=False, armature: 
         (Khalil), or ``M, MX, MY, MZ, XX, XY, YY, XZ, YZ, ZZ`` (Pinocchio's
         ``toDynamicParameters``); both about ``O_j`` in {j}.
     friction : bool, str or sequence of str
-        Drive columns per coordinate after the links': ``True`` for all of
-        ``"viscous"``, ``"coulomb"``, ``"offset"``, or some of them.
+        Friction columns per coordinate after the links' (and the rotor
+        inertias'): ``True`` for ``"viscous"`` and ``"coulomb"``
+        (``F_v q̇ + F_c sign q̇``), or some of ``"viscous"``, ``"coulomb"``,
+        ``"offset"``.
     armature : bool
-        A rotor-inertia column per coordinate (``N² I_a`` as one parameter).
+        A rotor-inertia column per coordinate (``N² I_a`` as one parameter),
+        all of them before the friction columns.
     symbolic_inertia : bool
         Use ``with_inertia("symbolic")`` bodies and symbolic drive
         parameters, whatever the chain's.

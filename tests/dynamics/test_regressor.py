@@ -67,14 +67,18 @@ def test_regressor_has_no_inertial_symbols(form):
 @pytest.mark.symbolic
 def test_drive_columns_and_parameters():
     arm = _planar(2)
-    pi, names = standard_parameters(arm, friction=True, armature=True)
-    assert names[20:] == ("Ia_1", "Fv_1", "Fc_1", "Fo_1", "Ia_2", "Fv_2", "Fc_2", "Fo_2")
-    Y = regressor(arm, form="closed", friction=True, armature=True).matrix
+    every = ("viscous", "coulomb", "offset")
+    pi, names = standard_parameters(arm, friction=every, armature=True)
+    # the rotor inertias first, then each joint's friction terms: base_parameters' order
+    assert names[20:] == ("Ia_1", "Ia_2", "Fv_1", "Fc_1", "Fo_1", "Fv_2", "Fc_2", "Fo_2")
+    Y = regressor(arm, form="closed", friction=every, armature=True).matrix
     q1, q2 = arm.coordinates
-    assert list(Y[1, 24:]) == [q2.rate.rate, q2.rate, sp.sign(q2.rate), 1] and Y[0, 24:] == sp.zeros(1, 4)
+    assert [Y[1, 21]] + list(Y[1, 25:]) == [q2.rate.rate, q2.rate, sp.sign(q2.rate), 1]
+    assert Y[0, 21] == 0 and Y[0, 25:] == sp.zeros(1, 3) and Y[1, 20] == 0 and Y[1, 22:25] == sp.zeros(1, 3)
     tau = arm.inverse_dynamics(form="closed", friction=False).matrix
-    extra = sp.Matrix([sum(pi[20 + 4 * k + i] * Y[k, 20 + 4 * k + i] for i in range(4)) for k in range(2)])
+    extra = sp.Matrix([sum(pi[c] * Y[k, c] for c in range(20, 28)) for k in range(2)])
     assert sp.expand(Y * pi - tau - extra) == sp.zeros(2, 1)
+    assert standard_parameters(arm, friction=True).names[20:] == ("Fv_1", "Fc_1", "Fv_2", "Fc_2")
     _, only = standard_parameters(arm, friction=("coulomb", "viscous"))
     assert only[20:] == ("Fv_1", "Fc_1", "Fv_2", "Fc_2")
 
@@ -137,9 +141,10 @@ def _check_products(name, rng, c_backend):
     tau = inverse_dynamics_program(arm, friction=True).lambdify()
     q, qd, qdd = (rng.uniform(-np.pi, np.pi, (N_STATES, n)) for _ in range(3))
     want = np.asarray(tau(q, qd, qdd)).reshape(N_STATES, n)
+    every = ("viscous", "coulomb", "offset")
     for order in ORDERS:
-        pi = np.array(standard_parameters(arm, order=order, friction=True, armature=True).vector, float).ravel()
-        p = regressor(arm, form="program", order=order, friction=True, armature=True, symbolic_inertia=True)
+        pi = np.array(standard_parameters(arm, order=order, friction=every, armature=True).vector, float).ravel()
+        p = regressor(arm, form="program", order=order, friction=every, armature=True, symbolic_inertia=True)
         for backend in ("numpy", "c") if order == "khalil" and c_backend else ("numpy",):
             Y = np.asarray(p.lambdify(backend=backend)(q, qd, qdd))
             assert Y.shape == (N_STATES, n, len(pi))
