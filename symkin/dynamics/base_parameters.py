@@ -42,6 +42,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import NamedTuple
 
 import numpy as np
 import sympy as sp
@@ -92,6 +93,52 @@ class BaseParameters:
             return Y * self.B
         return np.asarray(Y) @ np.asarray(self.B, dtype=float)
 
+    def base_regressor_program(self, Y):
+        """``Y_b = Y B`` of a regressor program (:func:`symkin.dynamics.regressor.regressor`, ``form="program"``):
+        the base columns only, the statements only they need kept."""
+        from ..core.program import Program
+
+        return Program(Y.assignments, sp.Matrix(Y.outputs) * self.B, Y.inputs, "Y_b", None, Y.name,
+                       parameters=Y.parameters, arg_groups=Y.arg_groups, share=False)
+
+    def standard_values(self) -> sp.Matrix:
+        """``π' = B π_b``: each base parameter in its leading column, zeros elsewhere, so ``Y π' = Y_b π_b = τ``."""
+        return self.B * sp.Matrix(self.names)
+
+    def inverse_dynamics_program(self, chain, friction: bool = True):
+        r"""``τ(q, q̇, q̈)`` in the base parameters: the customised Newton–Euler program run on ``π' = B π_b``.
+
+        Khalil's route to the fewest operations: with the regrouped
+        parameters in place and the eliminated ones zero, every product
+        with them folds away (for a revolute joint ``YY``, ``MZ`` and ``M``
+        of its link).
+
+        Examples
+        --------
+        >>> from symkin import robots
+        >>> from symkin.dynamics.base_parameters import base_parameters
+        >>> arm = robots.puma560()
+        >>> bp = base_parameters(arm)
+        >>> p = bp.inverse_dynamics_program(arm)
+        >>> p.count_ops() < arm.with_inertia("symbolic").inverse_dynamics(form="program").count_ops()
+        True
+
+        References
+        ----------
+        Khalil and Kleinfinger (1987); Khalil and Dombre, §9.5 and §9.8.
+        """
+        from .programs import inverse_dynamics_program
+
+        n = chain.dof
+        vals = list(self.standard_values())
+        names = [str(x) for x in self.standard]
+        k = 10 * n
+        per = [dict(zip(STANDARD_NAMES, vals[10 * j:10 * j + 10])) for j in range(n)]
+        extra = dict(zip(names[k:], vals[k:]))
+        drives = [_DriveTerms(extra.get(f"Ia_{j}", 0), extra.get(f"Fv_{j}", 0), extra.get(f"Fc_{j}", 0), 0)
+                  for j in range(1, n + 1)]
+        return inverse_dynamics_program(chain, friction, standard=per, drives=drives)
+
     def as_dict(self) -> dict:
         """``{name: expression}``."""
         return dict(zip(self.names, self.base))
@@ -110,6 +157,15 @@ class BaseParameters:
         grouped = sum(1 for s, e in zip(self.names, self.base) if s != e)
         return (f"<BaseParameters of {self.chain_name}: {self.rank} of {len(self.standard)} ({grouped} regrouped), "
                 f"method={self.method!r}>")
+
+
+class _DriveTerms(NamedTuple):
+    """The drive terms the τ program reads (a :class:`~symkin.Drive` would refuse a regrouped symbol)."""
+
+    armature: sp.Expr
+    viscous: sp.Expr
+    coulomb: sp.Expr
+    offset: sp.Expr
 
 
 def _latex_name(s) -> str:

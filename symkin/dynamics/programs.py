@@ -56,6 +56,7 @@ from typing import NamedTuple
 import sympy as sp
 
 from ..core.program import Program
+from ..errors import InputError
 from ..kinematics.program_propagation import Builder, fold, trig_names
 from .recursion import joint_rates, require_inertia
 
@@ -366,10 +367,34 @@ def _crba(chain, nm, frames, progress=None):
     return M.applyfunc(sp.expand)
 
 
-def _setup(chain, what):
-    bodies = require_inertia(chain, what)
+class _Standard(NamedTuple):
+    """A joint frame's standard parameters as the recursion reads a body: ``M``, ``(MX, MY, MZ)``, ``J``."""
+
+    mass: sp.Expr
+    first_moment: tuple
+    origin_inertia: sp.Matrix
+
+
+def _as_standard(p) -> _Standard:
+    g = {k: sp.sympify(p.get(k, 0)) for k in ("XX", "XY", "XZ", "YY", "YZ", "ZZ", "MX", "MY", "MZ", "M")}
+    J = sp.Matrix([[g["XX"], g["XY"], g["XZ"]], [g["XY"], g["YY"], g["YZ"]], [g["XZ"], g["YZ"], g["ZZ"]]])
+    return _Standard(g["M"], (g["MX"], g["MY"], g["MZ"]), J)
+
+
+def _setup(chain, what, standard=None):
+    if standard is None:
+        bodies = require_inertia(chain, what)
+    else:
+        bodies = (None,) * chain.n_frames
     nm = _Namer(chain)
-    return nm, _frames(chain, nm.b, nm.trig, bodies)
+    frames = _frames(chain, nm.b, nm.trig, bodies)
+    if standard is not None:
+        if len(standard) != len(frames):
+            raise InputError(f"standard gives {len(standard)} joint frames' parameters; {chain.name} has "
+                             f"{len(frames)} joint frames")
+        frames = [fr._replace(body=_as_standard(p)) for fr, p in zip(frames, standard)]
+        nm.b.taken |= {str(s) for p in standard for v in p.values() for s in sp.sympify(v).free_symbols}
+    return nm, frames
 
 
 def _drives(chain):
@@ -385,7 +410,8 @@ def _progress(progress, i, n):
         progress(i, n)
 
 
-def inverse_dynamics_program(chain, friction: bool = True, progress: Callable | None = None) -> Program:
+def inverse_dynamics_program(chain, friction: bool = True, progress: Callable | None = None, standard=None,
+                             drives=None) -> Program:
     r"""``τ(q, q̇, q̈)`` as a program: the customised Newton–Euler model (module docstring).
 
     Parameters
@@ -397,6 +423,13 @@ def inverse_dynamics_program(chain, friction: bool = True, progress: Callable | 
         inertia ``N² I_a q̈`` is always added.
     progress : callable, optional
         ``progress(i, n)``.
+    standard : sequence of dict, optional
+        Per joint frame, Khalil's standard parameters (``{"XX": …, "M": …}``,
+        missing ones 0) used instead of the chain's bodies: ``τ`` in the
+        base parameters, each in its leading column
+        (:meth:`symkin.dynamics.base_parameters.BaseParameters.inverse_dynamics_program`).
+    drives : sequence of Drive or None, optional
+        Per coordinate, instead of the chain's drives (with ``standard``).
 
     Returns
     -------
@@ -419,13 +452,15 @@ def inverse_dynamics_program(chain, friction: bool = True, progress: Callable | 
     ----------
     Khalil and Kleinfinger (1987); Khalil and Dombre, §9.5; Ghosal, lecture 19, eqs. 13–16.
     """
-    nm, frames = _setup(chain, "the inverse dynamics")
+    nm, frames = _setup(chain, "the inverse dynamics", standard)
     _progress(progress, 0, 1)
     coords = tuple(chain.coordinates)
     qd = {q: q.rate for q in coords}
     qdd = {q: q.rate.rate for q in coords}
     tau = _recursion(chain, nm, frames, qd, qdd, chain.gravity_vector())
-    for k, (q, d) in enumerate(zip(coords, _drives(chain))):
+    if drives is None:
+        drives = _drives(chain) if standard is None else (None,) * chain.dof
+    for k, (q, d) in enumerate(zip(coords, drives)):
         if d is None:
             continue
         tau[k] += fold(d.armature) * q.rate.rate

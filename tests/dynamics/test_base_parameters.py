@@ -19,7 +19,7 @@ from symkin.core.coordinates import coordinates
 from symkin.dynamics.base_parameters import (BaseParameters, _householder_qrp, _numeric_regressor, base_parameters,
                                              random_states)
 from symkin.errors import InputError
-from symkin.model.inertia import STANDARD_NAMES, Body, symbolic_body
+from symkin.model.inertia import STANDARD_NAMES, Body, Drive, symbolic_body
 from symkin.robots.random_chains import random_dh_chain
 
 pytestmark = pytest.mark.numeric
@@ -274,3 +274,51 @@ def test_the_regressors_columns_are_the_base_parameters_standard_order():
     pi = rng.normal(size=len(names))
     K = np.array(bp.K, dtype=float)
     np.testing.assert_allclose(bp.base_regressor(Ys) @ (K @ pi), Ys @ pi, rtol=1e-10, atol=1e-10)
+
+
+@pytest.mark.parametrize("make", [lambda: robots.puma560(), lambda: random_dh_chain(7, seed=3),
+                                  lambda: random_dh_chain(9, seed=5, prismatic=0.4)],
+                         ids=["puma560", "random-7", "random-9-prismatic"])
+@pytest.mark.parametrize("extra", [False, True], ids=["inertial", "with-drives"])
+def test_tau_in_the_base_parameters_is_tau(make, extra):
+    """The Newton–Euler program run on ``π' = B π_b`` gives the chain's τ at ``π_b = K π``, π random."""
+    from symkin.dynamics.programs import inverse_dynamics_program
+
+    rng = np.random.default_rng(27)
+    arm = make()
+    bp = base_parameters(arm, friction=extra, armature=extra)
+    sym = arm.with_inertia("symbolic")
+    if extra:
+        sym = sym.with_inertia(sym.bodies, drives=[Drive(sp.Symbol(f"Ia_{j}", real=True), 1,
+                                                         sp.Symbol(f"Fv_{j}", real=True),
+                                                         sp.Symbol(f"Fc_{j}", real=True)) for j in range(1, 1 + arm.dof)])
+    params = {**{str(k): v for k, v in arm.parameters.items()}, "g": 9.81}
+    full = inverse_dynamics_program(sym, friction=extra)
+    base = bp.inverse_dynamics_program(arm, friction=extra)
+    groups = list(full.lambdify_args())
+    f_full = full.lambdify(args=groups + [list(bp.standard)], params=params)
+    f_base = base.lambdify(args=groups + [list(bp.names)], params=params)
+    pi = rng.uniform(0.1, 1.0, len(bp.standard))
+    lengths = {s: params[s.name] for s in bp.K.free_symbols}     # K holds the lengths
+    pib = np.array(bp.K.xreplace(lengths), dtype=float) @ pi
+    n = arm.dof
+    for _ in range(10):
+        q, qd, qdd = (rng.uniform(-np.pi, np.pi, n) for _ in range(3))
+        want = np.asarray(f_full(q, qd, qdd, pi), float).ravel()
+        np.testing.assert_allclose(np.asarray(f_base(q, qd, qdd, pib), float).ravel(), want, rtol=1e-10,
+                                   atol=1e-10 * max(1.0, np.abs(want).max()))
+    assert base.count_ops() < full.count_ops()
+
+
+def test_the_base_regressor_program_is_the_regressors_base_columns():
+    from symkin.dynamics.regressor import regressor
+
+    rng = np.random.default_rng(31)
+    arm = robots.puma560(numeric=True).with_inertia("symbolic")
+    bp = base_parameters(arm)
+    Y = regressor(arm, form="program")
+    Yb = bp.base_regressor_program(Y)
+    assert Yb.shape == (6, bp.rank) and Yb.count_ops() < Y.count_ops()
+    q, qd, qdd = (rng.uniform(-np.pi, np.pi, (15, 6)) for _ in range(3))
+    np.testing.assert_allclose(np.asarray(Yb.lambdify()(q, qd, qdd)), bp.base_regressor(Y.lambdify()(q, qd, qdd)),
+                               rtol=1e-12, atol=1e-12)
