@@ -11,7 +11,10 @@ included -- and as multiplications + additions from the visual count):
 * peers in the same run: ``sympy.physics.mechanics.KanesMethod`` (planar 2/3/6;
   the PUMA 560 with ``--full``, seconds more) and ``LagrangesMethod`` (planar 2/3),
   their ``τ = M q̈ − forcing`` counted after ``sympy.cse``;
-* SYMORO's published count for the PUMA-type arm is quoted, not run.
+* SYMORO's published count for the PUMA-type arm is quoted, not run;
+* τ in the base parameters (Khalil's minimum-operation model:
+  :meth:`~symkin.dynamics.base_parameters.BaseParameters.inverse_dynamics_program`)
+  for the PUMA 560 and the random chains, the base parameters' time included.
 
 Numeric: the UR5 (catalogue geometry) with its published inertials
 (:func:`symkin.robots.with_published_inertia`), the same model built in Pinocchio from the DH numbers by the test
@@ -214,6 +217,26 @@ def symbolic_table(full):
               f"time {t / s[0]:6.1f}x, ops(cse) {cse / s[1]:5.1f}x")
 
 
+def base_table():
+    """τ in the base parameters (Khalil's minimum-operation model): the program on π' = B π_b."""
+    from symkin.dynamics.base_parameters import base_parameters
+
+    print("\nτ in the base parameters (the program run on π' = B π_b; base parameters by the rules): "
+          "CPU s / count_ops / mul+add / per axis")
+    cases = {"puma560": symkin.robots.puma560}
+    for n in (6, 12, 30):
+        cases[f"random-{n}"] = lambda n=n: symkin.robots.random_dh_chain(n, seed=n)
+    for name, make in cases.items():
+        arm = make()
+        clear_cache()
+        t0 = time.process_time()
+        bp = base_parameters(arm, method="rules")
+        p = bp.inverse_dynamics_program(arm, friction=False)
+        t = time.process_time() - t0
+        print(f"  {name:10s} {bp.rank:4d} base parameters  {t:6.2f} s {p.count_ops():6d} {mul_add(p):6d} "
+              f"{p.count_ops() / arm.dof:6.1f} per axis")
+
+
 def ur5_with_bodies():
     arm = symkin.robots.with_published_inertia(symkin.robots.ur5(numeric=True))
     return arm, "the catalogue's published inertials (robots.with_published_inertia)"
@@ -392,6 +415,7 @@ def main(argv=None):
     ap.add_argument("--rounds", type=int, default=9)
     args = ap.parse_args(argv)
     symbolic_table(args.full)
+    base_table()
     more_programs()
     numeric_table(args.batch, args.rounds)
 
