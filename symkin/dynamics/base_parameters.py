@@ -47,8 +47,8 @@ from typing import NamedTuple
 import numpy as np
 import sympy as sp
 
-from ..errors import InputError
-from ..model.inertia import STANDARD_NAMES, Drive, symbolic_body
+from ..errors import InputError, ShapeError
+from ..model.inertia import STANDARD_NAMES, symbolic_body
 
 __all__ = ["base_parameters", "BaseParameters"]
 
@@ -62,7 +62,12 @@ class BaseParameters:
     Attributes
     ----------
     standard : tuple of Symbol
-        ``π`` (``n_p``): per joint frame the ten standard parameters, then
+        ``π`` (``n_p``): per joint frame the ten standard parameters of the
+        body lumped on it, about its origin in its axes (what
+        ``standard_parameters(chain, symbolic_inertia=True)`` holds: for a
+        chain whose bodies sit on its joint frames -- modified DH, URDFs --
+        the symbols of ``with_inertia("symbolic")``; for standard DH, whose
+        bodies sit after each row's ``post``, combinations of those), then
         ``Ia_j``, then ``Fv_j, Fc_j`` per joint when asked for.
     base : tuple of Expr
         ``π_b`` (``n_b``), each a linear combination of ``standard``.
@@ -89,6 +94,10 @@ class BaseParameters:
 
     def base_regressor(self, Y):
         """``Y_b = Y B`` of a regressor ``Y`` (SymPy matrix or array ``(…, n, n_p)``) in :attr:`standard` order."""
+        cols = Y.shape[-1]
+        if cols != len(self.standard):
+            raise ShapeError(f"Y has {cols} columns; the base parameters of {self.chain_name} combine "
+                             f"{len(self.standard)} (the regressor in Khalil's order with the same drive columns)")
         if isinstance(Y, sp.MatrixBase):
             return Y * self.B
         return np.asarray(Y) @ np.asarray(self.B, dtype=float)
@@ -98,6 +107,9 @@ class BaseParameters:
         the base columns only, the statements only they need kept."""
         from ..core.program import Program
 
+        if Y.shape[1] != len(self.standard):
+            raise ShapeError(f"Y has {Y.shape[1]} columns; the base parameters of {self.chain_name} combine "
+                             f"{len(self.standard)} (the regressor in Khalil's order with the same drive columns)")
         return Program(Y.assignments, sp.Matrix(Y.outputs) * self.B, Y.inputs, "Y_b", None, Y.name,
                        parameters=Y.parameters, arg_groups=Y.arg_groups, share=False)
 
@@ -130,6 +142,9 @@ class BaseParameters:
         from .programs import inverse_dynamics_program
 
         n = chain.dof
+        if chain.name != self.chain_name or 10 * n > len(self.standard):
+            raise InputError(f"these base parameters are {self.chain_name}'s, not {chain.name}'s: the regrouping "
+                             "depends on the geometry and the gravity; derive them with base_parameters(chain)")
         vals = list(self.standard_values())
         names = [str(x) for x in self.standard]
         k = 10 * n
@@ -187,39 +202,20 @@ def _sym(name):
     return sp.Symbol(name, real=True)
 
 
-def _symbolic_arm(chain, friction, armature):
-    """The chain with symbolic standard parameters on every moving frame (its own bodies replaced), gravity kept,
-    and drives of symbols ``Ia_j``, ``Fv_j``, ``Fc_j`` as asked."""
-    drives = ()
-    if friction or armature:
-        drives = [Drive(rotor_inertia=_sym(f"Ia_{j}") if armature else 0,
-                        viscous=_sym(f"Fv_{j}") if friction else 0,
-                        coulomb=_sym(f"Fc_{j}") if friction else 0) for j in range(1, chain.dof + 1)]
-    g = chain.gravity_vector() if getattr(chain, "has_inertia", False) else None
-    return chain.with_inertia("symbolic", gravity=g, drives=drives)
-
-
 def _numeric_regressor(chain, states, friction=False, armature=False):
     """``Y`` (``S × n × n_p``) of ``chain`` at ``states = (q, q̇, q̈)`` (each ``S × n``), columns in
-    :attr:`BaseParameters.standard` order.
-
-    Built from the inverse dynamics program: ``τ`` is linear in ``π``, so
-    column ``k`` is ``τ`` at ``π = e_k``, all columns in one broadcast call.
-    The chain's lengths take their published values (:attr:`parameters`),
-    gravity ``g = 9.81``. A stand-in for :mod:`symkin.dynamics.regressor`.
+    :attr:`BaseParameters.standard` order: :func:`symkin.dynamics.regressor.regressor`'s program (the
+    parameters of each joint frame, fixed frames lumped in), lambdified with the chain's published lengths and
+    ``g = 9.81``; a length without a published value is an ``InputError`` of lambdify naming it.
     """
-    from .programs import inverse_dynamics_program
+    from .regressor import regressor
 
-    arm = _symbolic_arm(chain, friction, armature)
-    per, ia, fr = _standard_symbols(chain.dof, friction, armature)
-    pis = [s for row in per for s in row] + ia + fr
-    p = inverse_dynamics_program(arm, friction=friction)
-    q, qd, qdd = (list(g) for g in p.lambdify_args())
-    # a length without a published value is an InputError of lambdify naming it
-    f = p.lambdify(args=[q, qd, qdd, pis], params=dict(arm.parameters))
+    Y = regressor(chain, form="program", friction=("viscous", "coulomb") if friction else False,
+                  armature=armature, symbolic_inertia=True)
+    params = {**{str(k): v for k, v in (Y.parameters or {}).items()}, "g": 9.81}
+    f = Y.lambdify(params=params)
     Q, QD, QDD = (np.asarray(x, dtype=float) for x in states)
-    out = f(Q[:, None, :], QD[:, None, :], QDD[:, None, :], np.eye(len(pis))[None])
-    return np.swapaxes(np.asarray(out, dtype=float).reshape(len(Q), len(pis), chain.dof), 1, 2)
+    return np.asarray(f(Q, QD, QDD), dtype=float).reshape(len(Q), chain.dof, -1)
 
 
 def random_states(chain, samples, seed=0):
@@ -368,6 +364,11 @@ def base_parameters(chain, method: str = "auto", samples: int | None = None, tol
     ----------
     Khalil and Bennis (1995); Khalil and Dombre, §9.8; Gautier (1991).
     """
+    if friction not in (True, False) and not (isinstance(friction, (tuple, list))
+                                               and sorted(set(friction)) == ["coulomb", "viscous"]):
+        raise InputError(f"friction must be True (the viscous and Coulomb columns Fv_j, Fc_j) or False, not "
+                         f"{friction!r}: the base parameters of other friction models are not derived here")
+    friction = bool(friction)
     if method not in _METHODS:
         raise InputError(f"method must be one of {', '.join(_METHODS)}, not {method!r}")
     if samples is not None and (not isinstance(samples, (int, np.integer)) or samples < 1):

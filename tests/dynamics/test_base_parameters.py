@@ -18,7 +18,7 @@ from symkin.chain import SerialChain
 from symkin.core.coordinates import coordinates
 from symkin.dynamics.base_parameters import (BaseParameters, _householder_qrp, _numeric_regressor, base_parameters,
                                              random_states)
-from symkin.errors import InputError
+from symkin.errors import InputError, ShapeError
 from symkin.model.inertia import STANDARD_NAMES, Body, Drive, symbolic_body
 from symkin.robots.random_chains import random_dh_chain
 
@@ -322,3 +322,54 @@ def test_the_base_regressor_program_is_the_regressors_base_columns():
     q, qd, qdd = (rng.uniform(-np.pi, np.pi, (15, 6)) for _ in range(3))
     np.testing.assert_allclose(np.asarray(Yb.lambdify()(q, qd, qdd)), bp.base_regressor(Y.lambdify()(q, qd, qdd)),
                                rtol=1e-12, atol=1e-12)
+
+
+POST_CHAINS = {"ur5": lambda: robots.ur5(), "stanford": lambda: robots.stanford(), "scara": lambda: robots.scara(),
+               "random-standard-6": lambda: SerialChain.from_dh(
+                   [{"alpha": a, "a": l, "d": d, "theta": q} for a, l, d, q in zip(
+                       (sp.pi / 2, 0, 0, sp.pi / 2, -sp.pi / 2, 0), (0, 0.4, 0.35, 0, 0, 0),
+                       (0.3, 0, 0, 0.1, 0.1, 0.08), coordinates("q_1:7"))], convention="standard",
+                   name="random-standard-6")}
+
+
+@pytest.mark.parametrize("name", POST_CHAINS)
+@pytest.mark.parametrize("method", ["rules", "numeric"])
+def test_both_methods_combine_the_joint_frames_parameters(name, method):
+    """Chains whose bodies sit after each row's ``post`` (standard DH): ``K`` combines the parameters of the
+    joint frames, those of the regressor: ``Y B K = Y`` and ``τ_b(K π) = Y π`` with the regressor's ``Y``."""
+    from symkin.dynamics.regressor import regressor
+
+    rng = np.random.default_rng(5)
+    arm = POST_CHAINS[name]()
+    assert any(s.post != sp.eye(4) for s in arm.steps)        # the case the joint frames matter for
+    try:
+        bp = base_parameters(arm, method=method, friction=True, armature=True)
+    except InputError:
+        assert method == "rules"
+        pytest.skip(f"{name} is not regular for the rules")
+    Yp = regressor(arm, form="program", friction=True, armature=True, symbolic_inertia=True)
+    params = {**{str(k): v for k, v in (Yp.parameters or {}).items()}, "g": 9.81}
+    n = arm.dof
+    q, qd, qdd = (rng.uniform(-np.pi, np.pi, (12, n)) for _ in range(3))
+    Y = np.asarray(Yp.lambdify(params=params)(q, qd, qdd))
+    lengths = {s: params[s.name] for s in bp.K.free_symbols}
+    K = np.array(bp.K.xreplace(lengths), dtype=float)
+    np.testing.assert_allclose(bp.base_regressor(Y) @ K, Y, rtol=1e-9, atol=1e-9 * np.abs(Y).max())
+    pi = rng.uniform(0.1, 1.0, len(bp.standard))
+    tau_b = bp.inverse_dynamics_program(arm).lambdify(args=list(Yp.lambdify_args()) + [list(bp.names)],
+                                                     params=params)
+    for k in range(3):
+        np.testing.assert_allclose(np.asarray(tau_b(q[k], qd[k], qdd[k], K @ pi), float).ravel(), Y[k] @ pi,
+                                   rtol=1e-9, atol=1e-9 * max(1.0, np.abs(Y[k] @ pi).max()))
+
+
+def test_base_parameters_refuse_friction_models_they_do_not_derive_and_foreign_regressors():
+    arm = robots.planar_2r()
+    for bad in ("stiction", ("viscous",), ("viscous", "coulomb", "offset")):
+        with pytest.raises(InputError, match="friction must be True"):
+            base_parameters(arm, friction=bad)
+    bp = base_parameters(arm)
+    with pytest.raises(ShapeError, match="Y has 24 columns"):
+        bp.base_regressor(np.zeros((2, 24)))
+    with pytest.raises(InputError, match="not planar-3r's"):
+        bp.inverse_dynamics_program(robots.planar_3r())
