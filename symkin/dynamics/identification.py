@@ -308,11 +308,13 @@ def least_squares(W, y, names: Sequence[str] | None = None, check: bool = True) 
     names = tuple(f"π_{k + 1}" for k in range(W.shape[1])) if names is None else tuple(map(str, names))
     if check:
         excitation(W, names, raise_=True)
-    x, *_ = np.linalg.lstsq(W, y, rcond=None)
+    # from the SVD of W itself: (WᵀW)⁻¹ = V diag(1/s²) Vᵀ without squaring W's condition number
+    U, sv, Vt = np.linalg.svd(W, full_matrices=False)
+    x = Vt.T @ ((U.T @ y) / sv)
     r = y - W @ x
     dof = W.shape[0] - W.shape[1]
     sigma2 = float(r @ r) / dof
-    cov = sigma2 * np.linalg.pinv(W.T @ W)
+    cov = sigma2 * (Vt.T / sv ** 2) @ Vt
     return Estimate(x, cov, float(np.sqrt(sigma2)), names, r)
 
 

@@ -361,7 +361,9 @@ def regressor(chain, form: str = "auto", order: str = "khalil", friction=False, 
         The parameters' order per link (:func:`standard_parameters`).
     friction : bool, str or sequence of str
         Columns ``q̇_k`` (``"viscous"``), ``sign q̇_k`` (``"coulomb"``), ``1``
-        (``"offset"``) per coordinate; ``True`` for all three.
+        (``"offset"``) per coordinate; ``True`` for viscous and Coulomb (so
+        ``Y π`` is ``inverse_dynamics(friction=True)`` of drives without an
+        offset; name ``"offset"`` too for those with one).
     armature : bool
         A column ``q̈_k`` per coordinate (rotor inertia ``N² I_a``).
     symbolic_inertia : bool

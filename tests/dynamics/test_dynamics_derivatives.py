@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from symkin import Body, Drive, InertiaError, ShapeError, robots
+from symkin import Body, Drive, InertiaError, InputError, ShapeError, robots
 from symkin.core.program import Program
 from symkin.core.simplification import trig_equal
 from symkin.dynamics.derivatives import (DynamicsDerivatives, forward_dynamics_derivatives,
@@ -218,10 +218,10 @@ def test_bad_input_is_refused_clearly():
     with pytest.raises(InertiaError, match="inertia"):
         forward_dynamics_derivatives(robots.planar_2r())
     arm = robots.planar_2r().with_inertia("symbolic")
-    with pytest.raises(ShapeError, match="q"):
+    with pytest.raises(ShapeError, match=r"q must have shape \(\.\.\., 2\).*not \(3,\)"):
         fdd = forward_dynamics_derivatives(robots.with_published_inertia(robots.planar_2r()))
         fdd(np.zeros(3), np.zeros(2), np.zeros(2))
-    with pytest.raises(Exception, match="form"):
+    with pytest.raises(InputError, match="form must be 'auto', 'closed' or 'program', not 'nonsense'"):
         inverse_dynamics_derivatives(arm, form="nonsense")
     assert inverse_dynamics_derivatives_program(arm).shape == (2, 4)
     # a joint that moves no mass: M is singular, in the one-state path and in a batch

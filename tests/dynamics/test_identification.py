@@ -173,3 +173,14 @@ def test_physically_consistent_fits_the_torques_with_bodies_that_exist():
 def test_physically_consistent_refuses_mismatched_shapes():
     with pytest.raises(ShapeError, match=r"W must be \(rows, 10\)"):
         physically_consistent(np.ones((5, 9)), np.ones(5), np.ones(9), links=1)
+
+
+def test_the_covariance_of_a_badly_conditioned_excitation_is_still_right():
+    """cond(W) = 1e9 passes the rank check; its covariance must not lose the digits ``WᵀW`` squares away."""
+    rng = np.random.default_rng(10)
+    U, _ = np.linalg.qr(rng.normal(size=(200, 4)))
+    V, _ = np.linalg.qr(rng.normal(size=(4, 4)))
+    W = U @ np.diag([1.0, 1e-3, 1e-6, 1e-9]) @ V.T
+    est = least_squares(W, W @ np.ones(4) + rng.normal(scale=1e-3, size=200))
+    exact = est.sigma ** 2 * V @ np.diag([1.0, 1e6, 1e12, 1e18]) @ V.T
+    np.testing.assert_allclose(est.covariance, exact, rtol=1e-6)
