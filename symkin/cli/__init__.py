@@ -12,6 +12,7 @@ Sub-commands
     ``3-rpr``, ...) or a robot file (``.toml``, ``.urdf``; ``--tip`` picks
     a branched URDF's branch); with no ROBOT, the lecture's planar 3R.
 ``symkin derive ROBOT --what dynamics [--steps] [--format text|latex|python|c]``
+    ``symkin derive ROBOT --what base-parameters`` (the base inertial parameters, regrouped)
     The equations of motion of a robot with inertial parameters (a URDF's
     ``<inertial>``, a TOML file's inertia rows, a catalogue robot's published
     ones): ``T``, ``U``, ``M``, the Christoffel symbols, ``C``, ``g`` (with
@@ -88,9 +89,10 @@ def _parser() -> argparse.ArgumentParser:
                      help="catalogue name (symkin robots), a robot file (.toml, .urdf), or 'euler'")
     der.add_argument("sequence", nargs="?", metavar="SEQ", help="Euler sequence, after 'euler' (e.g. ZYZ)")
     der.add_argument("--what", choices=("velocities", "jacobian", "singularities", "statics", "fk", "dynamics",
-                                        "constraints", "all"),
+                                        "base-parameters", "constraints", "all"),
                      help="serial robots: velocities (default), jacobian, singularities, statics, fk, dynamics "
-                          "(needs inertial parameters); "
+                          "(needs inertial parameters), base-parameters (the identifiable combinations of the "
+                          "inertial parameters, regrouped); "
                           "parallel mechanisms: jacobian (default), constraints, singularities, all")
     der.add_argument("--frame", help="robot: frame number (negative: from the end) or link name (URDF: tool0) "
                                      "to describe the last frame's velocity in; a number that names another "

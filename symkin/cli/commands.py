@@ -199,6 +199,25 @@ def _derive_dynamics(chain, source, args) -> int:
     return 0
 
 
+def _derive_base_parameters(chain, source, args) -> int:
+    """``--what base-parameters``: the base inertial parameters as a document (they depend on the geometry only)."""
+    from ..report.dynamics_documents import base_parameters_derivation
+
+    if args.format in ("python", "c"):
+        raise Usage("--what base-parameters is a document (--format text or latex); for the base regressor as "
+                    "code use chain.base_parameters().base_regressor_program(chain.regressor(form='program'))")
+    for flag, why in (("frame", "--frame describes velocities and Jacobians"),
+                      ("constants", "--constants is for the kinematic documents"),
+                      ("steps", "--steps is for the velocity and dynamics documents")):
+        if getattr(args, flag, None) not in (None, False):
+            raise Usage(f"{why}; the base parameters have none")
+    output = output_path(args.output, f"{ident(chain.name)}_base_parameters", args.format, source)
+    doc = base_parameters_derivation(chain)
+    emit(doc, args.format, output, args)
+    report_snapped(chain, source)
+    return 0
+
+
 def cmd_derive(args) -> int:
     """``symkin derive [ROBOT]``: a serial robot's or closed mechanism's document or code; ``euler SEQ``: ω = E q̇.
 
@@ -232,6 +251,8 @@ def cmd_derive(args) -> int:
     what = args.what or "velocities"
     if what == "dynamics":
         return _derive_dynamics(chain, source, args)
+    if what == "base-parameters":
+        return _derive_base_parameters(chain, source, args)
     if what not in SERIAL_WHAT:
         raise Usage(f"for a serial robot --what is velocities, jacobian, singularities, statics or fk, not {what!r}")
     frame = None

@@ -46,7 +46,7 @@ from ..dynamics.recursion import newton_euler, require_inertia
 from ..errors import InputError
 from ..robots.serial import display_name
 
-__all__ = ["dynamics_derivation", "ROUTES"]
+__all__ = ["dynamics_derivation", "base_parameters_derivation", "ROUTES"]
 
 #: The routes :func:`dynamics_derivation` can take.
 ROUTES = ("lagrange", "newton-euler", "both")
@@ -313,3 +313,69 @@ def dynamics_derivation(chain, steps: bool = False, route: str = "lagrange", tit
                           plain="The two routes agree (checked symbolically)." if same else
                           "The two routes DIFFER: please report this.")
     return doc
+
+
+def base_parameters_derivation(chain, friction: bool = False, armature: bool = False, method: str = "auto",
+                               title: str | None = None, author: str | None = None) -> Derivation:
+    r"""A document of a chain's base inertial parameters ``π_b = K π``, regrouped, in the lecture's notation.
+
+    The standard parameters of each joint frame (Khalil's ``XX_j … M_j``),
+    then each base parameter that regroups others (``ZZ_{1R} = ZZ_{1} +
+    YY_{2} + …``), the unchanged ones listed, and the count against the
+    numeric rank of the regressor (:func:`symkin.dynamics.base_parameters.base_parameters`).
+
+    Examples
+    --------
+    >>> from symkin import robots
+    >>> from symkin.report.dynamics_documents import base_parameters_derivation
+    >>> doc = base_parameters_derivation(robots.planar_2r())
+    >>> [lhs for lhs, _ in doc.equations]
+    ['ZZ_{1R}']
+    >>> "4 base parameters" in doc.to_text()
+    True
+
+    References
+    ----------
+    Khalil and Bennis (1995); Khalil and Dombre, §9.8 and ch. 12 (the identification model ``τ = Y_b π_b``).
+    """
+    from ..dynamics.base_parameters import _latex_name, base_parameters
+
+    bp = base_parameters(chain, method=method, friction=friction, armature=armature)
+    doc = Derivation(title if title is not None else f"{display_name(chain.name)}: base inertial parameters", author)
+    conv = chain.steps[0].dh[0] if chain.steps[0].dh else "general"
+    if is_urdf(chain):
+        joints_section(doc, chain, chain, None, constants="exact")
+    else:
+        doc.heading("Denavit-Hartenberg parameters")
+        doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *comma_parts(list(chain.coordinates)), "."])
+        doc.paragraph(dh_table_latex(chain), latex=True, plain=dh_table_text(chain),
+                      markdown=dh_table_markdown(chain))
+    doc.heading("Standard parameters")
+    doc.paragraph(["The efforts are linear in the standard parameters of each joint frame ", Tex("j", "j"),
+                   " (about its origin, components in its axes): ",
+                   Tex(r"\boldsymbol{\tau} = \mathbf{Y}(\mathbf{q}, \dot{\mathbf{q}}, \ddot{\mathbf{q}})\,"
+                       r"\boldsymbol{\pi}", "tau = Y(q, q_dot, q_ddot) pi"),
+                   f", with {len(bp.standard)} parameters ",
+                   Tex(r"XX_{j}, XY_{j}, XZ_{j}, YY_{j}, YZ_{j}, ZZ_{j}, MX_{j}, MY_{j}, MZ_{j}, M_{j}",
+                       "XX_j, XY_j, XZ_j, YY_j, YZ_j, ZZ_j, MX_j, MY_j, MZ_j, M_j"),
+                   *([" and the drives' ", Tex("Ia_{j}", "Ia_j")] if armature else []),
+                   *([", ", Tex("Fv_{j}, Fc_{j}", "Fv_j, Fc_j")] if friction else []), "."])
+    doc.heading("Base parameters")
+    how = ("the regrouping rules of Khalil and Bennis" if bp.method == "rules"
+           else "the rank of the regressor at random states (pivoted QR)")
+    doc.paragraph([f"Only {bp.rank} base parameters can be identified ({how}): ",
+                   Tex(r"\boldsymbol{\tau} = \mathbf{Y}_{b}\,\boldsymbol{\pi}_{b}", "tau = Y_b pi_b"),
+                   ". Those that regroup others:"])
+    same = []
+    for name, e in zip(bp.names, bp.base):
+        if name == e:
+            same.append(name)
+        else:
+            doc.equation(_latex_name(name), e, numbered=False, plain=str(name))
+    if same:
+        doc.paragraph(["Unchanged: ", *comma_parts(same), "."], plain="Unchanged: "
+                      + ", ".join(map(str, same)) + ".")
+    dropped = len(bp.standard) - bp.rank
+    doc.paragraph([f"The other {dropped} standard parameters have no effect of their own on the efforts."])
+    return doc
+
