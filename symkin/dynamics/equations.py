@@ -304,11 +304,7 @@ def christoffel_symbols(chain, method: str = "newton-euler"):
     M = mass_matrix(chain, method=method, form="closed").matrix
     q = chain.coordinates
     n = len(q)
-    # differentiated by plain symbols (the same derivatives, without the coordinates' own rules): 2-3x faster
-    plain = [sp.Dummy(str(x)) for x in q]
-    back = dict(zip(plain, q))
-    Mp = M.xreplace(dict(zip(q, plain)))
-    dM = [Mp.diff(x).xreplace(back) for x in plain]
+    dM = [M.diff(x) for x in q]
     simp = chain.simplifier or (lambda e: e)
     out = [[[sp.S.Zero] * n for _ in range(n)] for _ in range(n)]
     for k in range(n):
