@@ -236,7 +236,7 @@ def excitation(W, names: Sequence[str] | None = None, tol: float | None = None, 
         raise ShapeError(f"{len(names)} names for {p} parameters")
     if not np.all(np.isfinite(W)):
         raise InputError("the observation matrix has non-finite entries")
-    _, s, Vt = np.linalg.svd(W, full_matrices=True)
+    _, s, Vt = np.linalg.svd(W, full_matrices=W.shape[0] < p)    # Vt: p × p either way
     s_full = np.zeros(p)
     s_full[:len(s)] = s
     smax = s.max() if s.size else 0.0
@@ -392,14 +392,40 @@ def standard_from_cholesky(theta) -> np.ndarray:
     Every ``theta`` gives a physically consistent body and every such body
     has a ``theta`` (Rucker and Wensing 2022, in its lower-triangular form).
     """
+    L = _cholesky_factor(theta)
+    return _standard_from_pseudo(L @ L.T)
+
+
+def _cholesky_factor(theta):
     t = np.asarray(theta, dtype=float)
     L = np.zeros((4, 4))
     L[np.diag_indices(4)] = np.exp(np.clip(t[:4], -40.0, 40.0))   # a trial step of the solver must not overflow
     L[np.tril_indices(4, -1)] = t[4:10]
-    P = L @ L.T
+    return L
+
+
+def _standard_from_pseudo(P):
+    """The standard parameters of a pseudo-inertia (linear in ``P``)."""
     S, h, m = P[:3, :3], P[:3, 3], P[3, 3]
     J = np.trace(S) * np.eye(3) - S
     return np.array([J[0, 0], J[0, 1], J[0, 2], J[1, 1], J[1, 2], J[2, 2], h[0], h[1], h[2], m])
+
+
+_TRIL = tuple(zip(*np.tril_indices(4, -1)))
+
+
+def _d_standard(theta):
+    """``∂π/∂θ`` (10 × 10) of :func:`standard_from_cholesky`: ``dP = dL Lᵀ + L dLᵀ``, ``π`` linear in ``P``."""
+    L = _cholesky_factor(theta)
+    out = np.empty((10, 10))
+    for i in range(10):
+        dL = np.zeros((4, 4))
+        if i < 4:
+            dL[i, i] = L[i, i]                 # d exp(t)/dt
+        else:
+            dL[_TRIL[i - 4]] = 1.0
+        out[:, i] = _standard_from_pseudo(dL @ L.T + L @ dL.T)
+    return out
 
 
 def _cholesky_from_standard(standard, floor=1e-9):
@@ -410,7 +436,8 @@ def _cholesky_from_standard(standard, floor=1e-9):
     return np.concatenate([np.log(np.diag(L)), L[np.tril_indices(4, -1)]])
 
 
-def physically_consistent(W, y, prior, links: int, extra: int = 0, prior_weight: float = 1e-6):
+def physically_consistent(W, y, prior, links: int, extra: int = 0, prior_weight: float = 1e-6,
+                          max_nfev: int = 500):
     """Standard parameters of bodies that exist, closest to the torques: ``min |W π(θ) − y|² + λ |π − π_prior|²``.
 
     Parameters
@@ -426,6 +453,9 @@ def physically_consistent(W, y, prior, links: int, extra: int = 0, prior_weight:
         drawn to, with weight ``prior_weight`` relative to ``|W|²``.
     links : int
     extra : int
+    max_nfev : int
+        The solver's limit of residual evaluations (SciPy's ``least_squares``,
+        trust-region reflective, with the exact Jacobian).
 
     Returns
     -------
@@ -445,6 +475,9 @@ def physically_consistent(W, y, prior, links: int, extra: int = 0, prior_weight:
     if W.ndim != 2 or W.shape[1] != p or y.shape != (W.shape[0],) or prior.shape != (p,):
         raise ShapeError(f"W must be (rows, {p}), y (rows,) and prior ({p},); got {W.shape}, {y.shape}, "
                          f"{prior.shape}")
+    if W.shape[0] > p:       # the same problem in p rows: |W π − y|² = |R π − Qᵀ y|² + a constant
+        Q, W = np.linalg.qr(W)
+        y = Q.T @ y
     scale = np.linalg.norm(W, 2)
     lam = np.sqrt(prior_weight) * scale
 
@@ -456,7 +489,14 @@ def physically_consistent(W, y, prior, links: int, extra: int = 0, prior_weight:
         pi = params(x)
         return np.concatenate([W @ pi - y, lam * (pi - prior)])
 
+    def jacobian(x):          # exact: block diagonal ∂π/∂θ, the identity for the extra columns
+        D = np.eye(p)
+        for k in range(links):
+            D[10 * k:10 * k + 10, 10 * k:10 * k + 10] = _d_standard(x[10 * k:10 * k + 10])
+        return np.vstack([W @ D, lam * D])
+
     x0 = np.concatenate([_cholesky_from_standard(prior[10 * k:10 * k + 10]) for k in range(links)]
                         + [prior[10 * links:]])
-    sol = nlsq(residual, x0, method="trf", x_scale="jac", xtol=1e-15, ftol=1e-15, gtol=1e-15, max_nfev=2000)
+    sol = nlsq(residual, x0, jac=jacobian, method="trf", x_scale="jac", xtol=1e-14, ftol=1e-14, gtol=1e-14,
+               max_nfev=max_nfev)
     return params(sol.x)

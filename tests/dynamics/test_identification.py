@@ -184,3 +184,13 @@ def test_the_covariance_of_a_badly_conditioned_excitation_is_still_right():
     est = least_squares(W, W @ np.ones(4) + rng.normal(scale=1e-3, size=200))
     exact = est.sigma ** 2 * V @ np.diag([1.0, 1e6, 1e12, 1e18]) @ V.T
     np.testing.assert_allclose(est.covariance, exact, rtol=1e-6)
+
+
+def test_the_log_cholesky_jacobian_is_the_derivative():
+    from symkin.dynamics.identification import _d_standard
+
+    rng = np.random.default_rng(11)
+    theta, h = rng.normal(size=10), 1e-6
+    fd = np.column_stack([(standard_from_cholesky(theta + h * e) - standard_from_cholesky(theta - h * e)) / (2 * h)
+                          for e in np.eye(10)])
+    np.testing.assert_allclose(_d_standard(theta), fd, rtol=1e-6, atol=1e-8)
