@@ -217,6 +217,27 @@ def symbolic_table(full):
               f"time {t / s[0]:6.1f}x, ops(cse) {cse / s[1]:5.1f}x")
 
 
+#: moro's planar 3-link M, C, g as issue 26 quotes it (not run here).
+MORO_PLANAR_3 = 135.0
+
+
+def moro_line():
+    """The planar 3-link's M, C, g: closed forms by each route and programs, against moro's quoted time."""
+    out = {}
+    for label, kw in (("closed, Lagrange", dict(method="lagrange")), ("closed, Newton-Euler", {}),
+                      ("programs", dict(form="program"))):
+        times = []
+        for _ in range(3):
+            arm = planar_chain(3)[0]
+            clear_cache()
+            t0 = time.process_time()
+            arm.mass_matrix(**kw), arm.coriolis_matrix(**kw), arm.gravity_torques(**kw)
+            times.append(time.process_time() - t0)
+        out[label] = min(times)
+    print("\nPlanar 3-link M, C, g (best of 3, CPU s) against moro's quoted "
+          f"{MORO_PLANAR_3:.0f} s: " + ", ".join(f"{k} {v:.3f} s ({MORO_PLANAR_3 / v:.0f}x)" for k, v in out.items()))
+
+
 def base_table():
     """τ in the base parameters (Khalil's minimum-operation model): the program on π' = B π_b."""
     from symkin.dynamics.base_parameters import base_parameters
@@ -415,6 +436,7 @@ def main(argv=None):
     ap.add_argument("--rounds", type=int, default=9)
     args = ap.parse_args(argv)
     symbolic_table(args.full)
+    moro_line()
     base_table()
     more_programs()
     numeric_table(args.batch, args.rounds)
