@@ -205,16 +205,18 @@ def _U_mul(U, v):
     return tuple(sum((U[r][c] * v[c] for c in range(3) if v[c] != 0), sp.S.Zero) for r in range(3))
 
 
-def _recursion(chain, nm, frames, qd, qdd, gravity):
-    """The customised Newton–Euler pass: one effort per coordinate (expressions of named intermediates)."""
+def _outward(nm, frames, qd, qdd, gravity):
+    """The outward pass, frame by frame: ``(j, frame, ω, ω̇, a, U, products)``, each quantity named as it is made.
+
+    A generator, so that a caller naming more per frame (the regressor's
+    Jacobian columns) keeps the statements in the order of the frames.
+    """
     w = wd = _Z3
     a = _Z3 if gravity is None else tuple(-sp.sympify(fold(e)) for e in gravity)
     U = None
-    out = []
     for j, fr in enumerate(frames, start=1):
         R, P, joint, u = fr.R, fr.P, fr.joint, fr.u
-        th_d, th_dd = joint_rates(joint, qd, qdd)
-        th_d, th_dd = sp.expand(th_d), sp.expand(th_dd)
+        th_d, th_dd = (sp.expand(x) for x in joint_rates(joint, qd, qdd))
         if U is not None and any(e != 0 for e in P):
             a = nm.vec(_add(a, _U_mul(U, P)), f"ap_{j}")
         wi = nm.vec(_rt(R, w), f"wi_{j}")
@@ -228,7 +230,12 @@ def _recursion(chain, nm, frames, qd, qdd, gravity):
             w, wd = wi, nm.vec(wdi, f"wd_{j}")
             a = nm.vec(_add(a, _scale(th_dd, u), _scale(2 * th_d, _cross(w, u))), f"a_{j}")
         U, pr = _U(nm, w, wd, j) if any(e != 0 for e in w + wd) else (None, None)
-        out.append((w, wd, a, U, pr))
+        yield j, fr, w, wd, a, U, pr
+
+
+def _recursion(chain, nm, frames, qd, qdd, gravity):
+    """The customised Newton–Euler pass: one effort per coordinate (expressions of named intermediates)."""
+    out = [(w, wd, a, U, pr) for _, _, w, wd, a, U, pr in _outward(nm, frames, qd, qdd, gravity)]
     coords = list(chain.coordinates)
     tau = [sp.S.Zero] * len(coords)
     f = n = _Z3

@@ -45,8 +45,7 @@ from ..core.program import Program
 from ..errors import InertiaError, InputError
 from ..model.inertia import STANDARD_NAMES
 from .equations import dynamics_form
-from .programs import (_Z3, _Namer, _U, _add, _cross, _frames, _progress, _rt, _scale, _U_mul, fold)
-from .recursion import joint_rates
+from .programs import _Z3, _Namer, _add, _cross, _frames, _outward, _progress, _rt, fold
 from .results import DynamicsMatrix
 
 __all__ = ["regressor", "standard_parameters", "StandardParameters", "RegressorMatrix", "ORDERS",
@@ -254,28 +253,11 @@ def _regressor_rows(chain, nm, frames, qd, qdd, gravity, progress=None):
     coords = list(chain.coordinates)
     nf = len(frames)
     Y = [[sp.S.Zero] * (10 * nf) for _ in coords]
-    w = wd = _Z3
-    a = _Z3 if gravity is None else tuple(-sp.sympify(fold(e)) for e in gravity)
-    U = None
     jac = []          # the columns i < j of frame j's Jacobian, (ω, v) in {j}
-    for j, fr in enumerate(frames, start=1):
+    for j, fr, w, wd, a, U, pr in _outward(nm, frames, qd, qdd, gravity):
         _progress(progress, j - 1, nf)
         R, P, joint, u = fr.R, fr.P, fr.joint, fr.u
-        th_d, th_dd = (sp.expand(x) for x in joint_rates(joint, qd, qdd))
         moved = any(e != 0 for e in P)
-        if U is not None and moved:
-            a = nm.vec(_add(a, _U_mul(U, P)), f"ap_{j}")
-        wi = nm.vec(_rt(R, w), f"wi_{j}")
-        wdi = _rt(R, wd)
-        a = _rt(R, a)
-        if joint.rotates:
-            w = nm.vec(_add(wi, _scale(th_d, u)), f"w_{j}")
-            wd = nm.vec(_add(wdi, _scale(th_dd, u), _scale(th_d, _cross(wi, u))), f"wd_{j}")
-            a = nm.vec(a, f"a_{j}")
-        else:
-            w, wd = wi, nm.vec(wdi, f"wd_{j}")
-            a = nm.vec(_add(a, _scale(th_dd, u), _scale(2 * th_d, _cross(w, u))), f"a_{j}")
-        U, pr = _U(nm, w, wd, j) if any(e != 0 for e in w + wd) else (None, None)
         # frame j's Jacobian: the earlier columns carried over P and turned into {j}, then its own
         new = []
         for i, (om, v) in enumerate(jac, start=1):
