@@ -64,6 +64,17 @@ def _label(chain, i) -> str:
     return chain.frame_tex_label(i)
 
 
+def _geometry(doc, chain) -> None:
+    """The chain's joints: a URDF's as the file writes them (in the decimals of the equations), else its DH table."""
+    if is_urdf(chain):
+        joints_section(doc, chain, chain, None, constants="exact")
+        return
+    conv = chain.steps[0].dh[0] if chain.steps[0].dh else "general"
+    doc.heading("Denavit-Hartenberg parameters")
+    doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *comma_parts(list(chain.coordinates)), "."])
+    doc.paragraph(dh_table_latex(chain), latex=True, plain=dh_table_text(chain), markdown=dh_table_markdown(chain))
+
+
 def _parameters(doc, chain, bodies) -> None:
     """Each body's mass, centre of mass and inertia about it (components in its frame), and gravity."""
     doc.heading("Inertial parameters")
@@ -286,14 +297,7 @@ def dynamics_derivation(chain, steps: bool = False, route: str = "lagrange", tit
     if program and steps:
         raise InputError("--steps shows the closed-form recursion; the program form is itself the steps")
     doc = Derivation(title if title is not None else f"{display_name(chain.name)}: dynamics", author)
-    conv = chain.steps[0].dh[0] if chain.steps[0].dh else "general"
-    if is_urdf(chain):   # its joints as the file writes them, in the decimals of the equations
-        joints_section(doc, chain, chain, None, constants="exact")
-    else:
-        doc.heading("Denavit-Hartenberg parameters")
-        doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *comma_parts(list(chain.coordinates)), "."])
-        doc.paragraph(dh_table_latex(chain), latex=True, plain=dh_table_text(chain),
-                      markdown=dh_table_markdown(chain))
+    _geometry(doc, chain)
     _parameters(doc, chain, bodies)
     if program:
         _program(doc, chain, progress)
@@ -342,14 +346,7 @@ def base_parameters_derivation(chain, friction: bool = False, armature: bool = F
 
     bp = base_parameters(chain, method=method, friction=friction, armature=armature)
     doc = Derivation(title if title is not None else f"{display_name(chain.name)}: base inertial parameters", author)
-    conv = chain.steps[0].dh[0] if chain.steps[0].dh else "general"
-    if is_urdf(chain):
-        joints_section(doc, chain, chain, None, constants="exact")
-    else:
-        doc.heading("Denavit-Hartenberg parameters")
-        doc.paragraph([f"Convention: {conv} DH. Joint variables: ", *comma_parts(list(chain.coordinates)), "."])
-        doc.paragraph(dh_table_latex(chain), latex=True, plain=dh_table_text(chain),
-                      markdown=dh_table_markdown(chain))
+    _geometry(doc, chain)
     doc.heading("Standard parameters")
     doc.paragraph(["The efforts are linear in the standard parameters of each joint frame ", Tex("j", "j"),
                    " (about its origin, components in its axes): ",
