@@ -43,6 +43,7 @@ import symkin  # noqa: E402
 from symkin.dynamics.regressor import regressor  # noqa: E402
 from bench_dynamics import c_level, mul_add  # noqa: E402
 from bench_numeric import interleave  # noqa: E402
+from support.pinocchio_dynamics import frames_model  # noqa: E402
 
 #: Published counts of the PUMA-type arm's regressor (issue 27).
 PEERS = {"SYMORO regressor": 1323 + 749, "SymPyBotics regressor": 812 + 516,
@@ -99,31 +100,10 @@ def base_table():
               f"{t:.2f} s (SymPyBotics' PUMA: {PEERS['SymPyBotics base regressor']})")
 
 
-def own_frames_model(chain):
-    """Pinocchio's model with symkin's joint frames (so the regressor's columns are comparable)."""
-    def se3(T):
-        T = np.array(T, dtype=float)
-        return pin.SE3(T[:3, :3], T[:3, 3])
-
-    model, parent, placement = pin.Model(), 0, pin.SE3.Identity()
-    for step in chain.steps:
-        j = step.joint
-        if j.moves is None:
-            placement = placement * se3(step.transform())
-            continue
-        axis = np.array(j.axis, float).ravel()
-        jm = pin.JointModelRevoluteUnaligned(axis) if j.rotates else pin.JointModelPrismaticUnaligned(axis)
-        parent = model.addJoint(parent, jm, placement * se3(step.pre), f"j{parent + 1}")
-        model.appendBodyToJoint(parent, pin.Inertia.Random(), pin.SE3.Identity())
-        placement = se3(step.post)
-    model.gravity.linear = np.array(chain.gravity_vector().subs("g", 9.81), float).ravel()
-    return model
-
-
 def numeric_table(rounds):
     rng = np.random.default_rng(0)
     arm = symkin.robots.with_published_inertia(symkin.robots.ur5(numeric=True))
-    model = own_frames_model(arm)
+    model = frames_model(arm, bodies=False)[0]
     data = model.createData()
     Yp = regressor(arm, form="program", order="pinocchio", symbolic_inertia=True)
     f = Yp.lambdify(backend="c")

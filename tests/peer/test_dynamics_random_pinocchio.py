@@ -21,6 +21,7 @@ import pytest
 
 import pinocchio as pin  # test extra: a hard requirement, never skipped
 from symkin.dynamics.articulated import forward_dynamics_program
+from support.pinocchio_dynamics import frames_model
 from support.random_dynamics import random_arm
 
 pytestmark = [pytest.mark.peer, pytest.mark.slow]
@@ -29,36 +30,10 @@ N_STATES = 200
 TOL = 1e-10
 
 
-def _se3(T):
-    T = np.array(T, dtype=float)
-    return pin.SE3(T[:3, :3], T[:3, 3])
-
-
-def _inertia(body):
-    return pin.Inertia(float(body.mass), np.array(body.com, float).ravel(), np.array(body.inertia, float))
-
-
 def pinocchio_model(chain):
-    """The Pinocchio model of ``chain`` and each moving joint's ``(c, o)`` of ``θ = c q + o``."""
-    model = pin.Model()
-    parent, placement, affine = 0, pin.SE3.Identity(), []
-    for step, body in zip(chain.steps, chain.bodies):
-        j = step.joint
-        if j.moves is None:
-            placement = placement * _se3(step.transform())
-            if body is not None:
-                model.appendBodyToJoint(parent, _inertia(body), placement)
-            continue
-        axis = np.array(j.axis, float).ravel()
-        jm = pin.JointModelRevoluteUnaligned(axis) if j.rotates else pin.JointModelPrismaticUnaligned(axis)
-        parent = model.addJoint(parent, jm, placement * _se3(step.pre), f"j{len(affine) + 1}")
-        c = float(j.coefficient)
-        affine.append((c, float(j.value.subs(j.driver, 0))))
-        placement = _se3(step.post)
-        if body is not None:
-            model.appendBodyToJoint(parent, _inertia(body), placement)
-    model.gravity.linear = np.array(chain.gravity_vector(), float).ravel()
-    return model, np.array(affine)
+    """The Pinocchio model of ``chain`` on its own joint frames and each moving joint's ``(c, o)`` of ``θ = c q + o``."""
+    model, rows = frames_model(chain)
+    return model, np.array([(c, o) for _, c, o in rows])
 
 
 def _states(chain, rng):

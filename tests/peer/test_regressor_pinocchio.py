@@ -27,7 +27,7 @@ from symkin import robots
 from symkin.dynamics.regressor import regressor, standard_parameters
 from symkin.robots.inertials import with_published_inertia
 from symkin.io.urdf import from_urdf
-from support.pinocchio_dynamics import build_dynamics_model, random_affine_chain, random_inertia
+from support.pinocchio_dynamics import build_dynamics_model, frames_model, random_affine_chain, random_inertia
 from test_urdf_inertials_pinocchio import ARMS as URDF_ARMS, IDS as URDF_IDS, _exact_text, _published
 
 pytestmark = [pytest.mark.peer, pytest.mark.slow]
@@ -36,28 +36,9 @@ N_STATES = 200
 TOL = 1e-10
 
 
-def _se3(T):
-    T = np.array(T, dtype=float)
-    return pin.SE3(T[:3, :3], T[:3, 3])
-
-
 def own_frames_model(chain):
     """Pinocchio's model with symkin's joint frames, and each joint's ``(coordinate index, c, o)``."""
-    model, parent, placement, rows = pin.Model(), 0, pin.SE3.Identity(), []
-    coords = list(chain.coordinates)
-    for step in chain.steps:
-        j = step.joint
-        if j.moves is None:
-            placement = placement * _se3(step.transform())
-            continue
-        axis = np.array(j.axis, float).ravel()
-        jm = pin.JointModelRevoluteUnaligned(axis) if j.rotates else pin.JointModelPrismaticUnaligned(axis)
-        parent = model.addJoint(parent, jm, placement * _se3(step.pre), f"j{len(rows) + 1}")
-        model.appendBodyToJoint(parent, pin.Inertia.Random(), pin.SE3.Identity())
-        rows.append((coords.index(j.driver), float(j.coefficient), float(j.value.subs(j.driver, 0))))
-        placement = _se3(step.post)
-    model.gravity.linear = np.array(chain.gravity_vector().subs("g", 9.81), float).ravel()
-    return model, rows
+    return frames_model(chain, bodies=False)
 
 
 def _arms():

@@ -176,3 +176,41 @@ def random_affine_chain(n, seed, convention="modified"):
             k += 1
         rows.append(row)
     return SerialChain.from_dh(rows, convention=convention, name=f"random-affine-{n}-{convention}-seed-{seed}")
+
+
+def _se3(T):
+    T = np.array(T, dtype=float)
+    return pin.SE3(T[:3, :3], T[:3, 3])
+
+
+def frames_model(chain, bodies: bool = True):
+    """Pinocchio's model on symkin's own joint frames (each step's ``pre · motion · post``), and per moving joint
+    ``(coordinate index, c, o)`` of ``θ = c q + o``.
+
+    Pinocchio's coordinate is the joint value ``θ``. With ``bodies`` the
+    chain's bodies ride where symkin puts them (fixed frames too); without,
+    each joint carries a random inertia (for what depends on the kinematics
+    only, such as the regressor's columns). Gravity: the chain's, ``g = 9.81``.
+    """
+    model, parent, placement, rows = pin.Model(), 0, pin.SE3.Identity(), []
+    coords = list(chain.coordinates)
+    carried = chain.bodies if bodies else (None,) * len(chain.steps)
+    for step, body in zip(chain.steps, carried):
+        j = step.joint
+        if j.moves is None:
+            placement = placement * _se3(step.transform())
+            if body is not None:
+                model.appendBodyToJoint(parent, _inertia(body), placement)
+            continue
+        axis = np.array(j.axis, float).ravel()
+        jm = pin.JointModelRevoluteUnaligned(axis) if j.rotates else pin.JointModelPrismaticUnaligned(axis)
+        parent = model.addJoint(parent, jm, placement * _se3(step.pre), f"j{len(rows) + 1}")
+        if not bodies:
+            model.appendBodyToJoint(parent, pin.Inertia.Random(), pin.SE3.Identity())
+        rows.append((coords.index(j.driver), float(j.coefficient), float(j.value.subs(j.driver, 0))))
+        placement = _se3(step.post)
+        if body is not None:
+            model.appendBodyToJoint(parent, _inertia(body), placement)
+    model.gravity.linear = np.array(chain.gravity_vector().subs("g", 9.81), float).ravel()
+    return model, rows
+
