@@ -57,6 +57,7 @@ from ..kinematics.program_propagation import Builder
 from ..model.store import store_of
 from . import equations
 from .coriolis_program import directional_derivative
+from .forward import not_positive_error
 from .recursion import require_inertia
 from .results import DynamicsMatrix
 
@@ -372,14 +373,14 @@ class ForwardDynamicsDerivatives:
         q, qd, tau = _array(q, "q", n), _array(qd, "qd", n), _array(tau, "tau", n)
         shape = _broadcast(q, qd, tau)
         q, qd, tau = (np.broadcast_to(a, shape) for a in (q, qd, tau))
-        M = np.asarray(fd._M(q), dtype=float).reshape(shape[:-1] + (n, n))
+        M = fd.mass_matrix(q).reshape(shape[:-1] + (n, n))
         rhs = tau - np.asarray(fd._h(q, qd), dtype=float).reshape(shape)
         if fd._f is not None:
             rhs = rhs - np.asarray(fd._f(q, qd), dtype=float).reshape(shape)
         try:
             L = np.linalg.cholesky(M)
         except np.linalg.LinAlgError:
-            raise fd._not_positive(q, M) from None
+            raise not_positive_error(fd, q, M) from None
         Linv = np.linalg.solve(L, np.broadcast_to(np.eye(n), M.shape))      # L⁻¹; M⁻¹ = L⁻ᵀ L⁻¹
         Minv = np.swapaxes(Linv, -1, -2) @ Linv
         qdd = (Minv @ rhs[..., None])[..., 0]
@@ -407,7 +408,7 @@ class ForwardDynamicsDerivatives:
         potrf, potri = self._lapack
         c, info = potrf(M, lower=1)
         if info != 0:
-            raise fd._not_positive(q, M)
+            raise not_positive_error(fd, q, M)
         Minv, info = potri(c, lower=1)
         Minv = np.ascontiguousarray(Minv)                  # LAPACK's is Fortran-ordered: reshape would copy
         flat = Minv.reshape(-1)

@@ -148,6 +148,20 @@ def _array(x, name: str, n: int) -> np.ndarray:
     return a
 
 
+def not_positive_error(fd, q, M) -> InertiaError:
+    """The :class:`InertiaError` of a mass matrix ``M`` (``(..., n, n)``) of ``fd``'s chain that is not positive
+    definite: the state of its smallest eigenvalue, and what makes it so."""
+    flat = M.reshape((-1,) + M.shape[-2:])
+    with np.errstate(invalid="ignore"):
+        low = np.array([np.linalg.eigvalsh(m)[0] if np.all(np.isfinite(m)) else -np.inf for m in flat])
+    k = int(np.argmin(low))
+    qs = np.broadcast_to(q, M.shape[:-1]).reshape(-1, fd.dof)[k]
+    state = ", ".join(f"{c} = {v:.6g}" for c, v in zip(fd.coordinates, qs))
+    return InertiaError(f"{fd.chain.name}: the mass matrix is not positive definite at q = ({state}) "
+                        f"(smallest eigenvalue {low[k]:.3g}): a joint that moves no mass, or inertial "
+                        "parameters no rigid body has")
+
+
 class ForwardDynamics:
     r"""``q̈ = M(q)⁻¹ (τ − h(q, q̇) − τ_f(q̇))``: what :func:`forward_dynamics` returns.
 
@@ -349,15 +363,7 @@ class ForwardDynamics:
         return np.linalg.solve(np.swapaxes(L, -1, -2), y)[..., 0]
 
     def _not_positive(self, q, M) -> InertiaError:
-        flat = M.reshape((-1,) + M.shape[-2:])
-        with np.errstate(invalid="ignore"):
-            low = np.array([np.linalg.eigvalsh(m)[0] if np.all(np.isfinite(m)) else -np.inf for m in flat])
-        k = int(np.argmin(low))
-        qs = np.broadcast_to(q, M.shape[:-1]).reshape(-1, self.dof)[k]
-        state = ", ".join(f"{c} = {v:.6g}" for c, v in zip(self.coordinates, qs))
-        return InertiaError(f"{self.chain.name}: the mass matrix is not positive definite at q = ({state}) "
-                            f"(smallest eigenvalue {low[k]:.3g}): a joint that moves no mass, or inertial "
-                            "parameters no rigid body has")
+        return not_positive_error(self, q, M)
 
     # -- simulation -----------------------------------------------------------------------------------
     def integrate(self, q0, qd0, t_span, torque=None, t_eval=None, method: str = "RK45", rtol: float = 1e-9,
