@@ -31,7 +31,7 @@ import tempfile
 import threading
 import time
 
-from ..errors import CompileError
+from ..errors import CompileError, InputError
 from .c_template import EXT_TEMPLATE as _EXT_TEMPLATE
 from .c_cache import (EXT_SUFFIX, NO_C, cache_dir, claim_temporary, load_open_file, open_cache, open_in, place,
                       read_all, remove_stale, short_path, unlink_quietly, verified, write_all, write_record)
@@ -115,7 +115,7 @@ def _fast_call_prefix(n_in: int, groups, shape) -> str:
     groups = tuple(int(k) for k in groups)
     shape = tuple(int(k) for k in shape)
     if not groups or min(groups) < 1 or sum(groups) != n_in or min(shape, default=0) < 0:
-        raise ValueError(f"argument groups {groups} must be positive lengths summing to {n_in}, "
+        raise InputError(f"argument groups {groups} must be positive lengths summing to {n_in}, "
                          f"and the result's shape {shape} non-negative")
     return (f"/* fast one-call entry, built against numpy {numpy.__version__} */\n"
             "#define SYMKIN_FAST_CALL 1\n"
@@ -165,8 +165,9 @@ def extension_source(n_in: int, n_out: int, body: str, block_body: str, xla_ffi:
 
     Raises
     ------
-    ValueError
-        ``groups`` that do not sum to ``n_in``, or a negative ``shape``.
+    InputError
+        ``groups`` that do not sum to ``n_in``, or a negative ``shape``
+        (a ``ValueError`` too).
 
     Examples
     --------
