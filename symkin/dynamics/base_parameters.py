@@ -397,3 +397,8 @@ def base_parameters(chain, method: str = "auto", samples: int | None = None, tol
     for c, i in enumerate(lead):
         B[i, c] = 1
     return BaseParameters(tuple(flat), tuple(base), tuple(names), K, B, len(base), used, chain.name, info)
+
+
+#: ``ZZR_1`` → ``ZZ_{1R}``: the LaTeX name of a base parameter (the documents print them so).
+latex_name = _latex_name
+

@@ -354,7 +354,7 @@ class ForwardDynamicsDerivatives:
         >>> dq.shape, bool(np.all(dqd == 0))    # τ is quadratic in q̇ (no friction here): ∂τ/∂q̇ = 0 at q̇ = 0
         ((2, 2), True)
         """
-        from .forward import _array
+        from .forward import state_array as _array
 
         n = self.dof
         q, qd, qdd = _array(q, "q", n), _array(qd, "qd", n), _array(qdd, "qdd", n)
@@ -367,7 +367,7 @@ class ForwardDynamicsDerivatives:
         one = self._one_state(q, qd, tau)
         if one is not None:
             return one
-        from .forward import _array
+        from .forward import state_array as _array
 
         fd, n = self.forward, self.dof
         q, qd, tau = _array(q, "q", n), _array(qd, "qd", n), _array(tau, "tau", n)

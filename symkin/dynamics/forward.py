@@ -565,3 +565,9 @@ def simulate(chain, q0, qd0, t_span, torque=None, t_eval=None, method: str = "RK
 
 
 public(ForwardDynamics, Trajectory)  # symkin.ForwardDynamics: reprs and pickles name no internal module
+
+
+#: ``state_array(x, name, n)``: a state argument as a float array with a last axis of ``n`` (named in errors);
+#: public for :mod:`symkin.dynamics.derivatives` (a private name does not cross a module).
+state_array = _array
+

@@ -205,7 +205,7 @@ def _U_mul(U, v):
     return tuple(sum((U[r][c] * v[c] for c in range(3) if v[c] != 0), sp.S.Zero) for r in range(3))
 
 
-def _outward(nm, frames, qd, qdd, gravity):
+def outward_pass(nm, frames, qd, qdd, gravity):
     """The outward pass, frame by frame: ``(j, frame, ω, ω̇, a, U, products)``, each quantity named as it is made.
 
     A generator, so that a caller naming more per frame (the regressor's
@@ -235,7 +235,7 @@ def _outward(nm, frames, qd, qdd, gravity):
 
 def _recursion(chain, nm, frames, qd, qdd, gravity):
     """The customised Newton–Euler pass: one effort per coordinate (expressions of named intermediates)."""
-    out = [(w, wd, a, U, pr) for _, _, w, wd, a, U, pr in _outward(nm, frames, qd, qdd, gravity)]
+    out = [(w, wd, a, U, pr) for _, _, w, wd, a, U, pr in outward_pass(nm, frames, qd, qdd, gravity)]
     coords = list(chain.coordinates)
     tau = [sp.S.Zero] * len(coords)
     f = n = _Z3
@@ -576,3 +576,11 @@ def nonlinear_effects_program(chain, progress: Callable | None = None) -> Progra
     groups = (coords, tuple(chain.rates))
     return Program(nm.b.assignments, sp.Matrix(h), sum(groups, ()), "h", None, chain.name,
                    parameters=chain.parameters, arg_groups=groups, share=False)
+
+
+# The blocks symkin.dynamics.regressor builds on, under public names (a private name does not cross a module).
+ZERO3 = _Z3
+Namer = _Namer
+add, cross, rotate_back, report_progress = _add, _cross, _rt, _progress
+joint_frames = _frames
+

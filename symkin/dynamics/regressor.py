@@ -45,7 +45,7 @@ from ..core.program import Program
 from ..errors import InertiaError, InputError
 from ..model.inertia import STANDARD_NAMES
 from .equations import dynamics_form
-from .programs import _Z3, _Namer, _add, _cross, _frames, _outward, _progress, _rt, fold
+from .programs import ZERO3, Namer, add, cross, fold, joint_frames, outward_pass, report_progress, rotate_back
 from .results import DynamicsMatrix
 
 __all__ = ["regressor", "standard_parameters", "StandardParameters", "RegressorMatrix", "ORDERS",
@@ -159,8 +159,8 @@ def _drive_parameters(chain, terms, armature):
 
 def _link_parameters(model, order):
     """Each joint frame's lumped body's parameters in ``order`` (zeros for a frame with none)."""
-    nm = _Namer(model)
-    frames = _frames(model, nm.b, nm.trig, model.bodies)
+    nm = Namer(model)
+    frames = joint_frames(model, nm.b, nm.trig, model.bodies)
     vals, names = [], []
     for j, fr in enumerate(frames, start=1):
         std = fr.body.standard() if fr.body is not None else {}
@@ -227,7 +227,7 @@ def standard_parameters(chain, order: str = "khalil", friction=False, armature: 
 
 def _phi(nm, w, wd, a, U, pr, j):
     """``Φ_j`` in Khalil's order: ten ``(N, F)`` pairs of 3-tuples (the moment first, as ``J``'s ``(ω; v)``)."""
-    cols = [[list(_Z3), list(_Z3)] for _ in range(10)]
+    cols = [[list(ZERO3), list(ZERO3)] for _ in range(10)]
     if U is not None:
         for a_, b, c in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
             lo, hi = min(b, c), max(b, c)
@@ -243,7 +243,7 @@ def _phi(nm, w, wd, a, U, pr, j):
     for k in range(3):
         e = [0, 0, 0]
         e[k] = 1
-        cols[6 + k][0] = list(_cross(e, a))
+        cols[6 + k][0] = list(cross(e, a))
     cols[9][1] = list(a)
     return [(tuple(n), tuple(f)) for n, f in cols]
 
@@ -254,16 +254,16 @@ def _regressor_rows(chain, nm, frames, qd, qdd, gravity, progress=None):
     nf = len(frames)
     Y = [[sp.S.Zero] * (10 * nf) for _ in coords]
     jac = []          # the columns i < j of frame j's Jacobian, (ω, v) in {j}
-    for j, fr, w, wd, a, U, pr in _outward(nm, frames, qd, qdd, gravity):
-        _progress(progress, j - 1, nf)
+    for j, fr, w, wd, a, U, pr in outward_pass(nm, frames, qd, qdd, gravity):
+        report_progress(progress, j - 1, nf)
         R, P, joint, u = fr.R, fr.P, fr.joint, fr.u
         moved = any(e != 0 for e in P)
         # frame j's Jacobian: the earlier columns carried over P and turned into {j}, then its own
         new = []
         for i, (om, v) in enumerate(jac, start=1):
-            v = _add(v, _cross(om, P)) if moved else v
-            new.append((nm.vec(_rt(R, om), f"Jw{i}_{j}"), nm.vec(_rt(R, v), f"Jv{i}_{j}")))
-        own = (u, _Z3) if joint.rotates else (_Z3, u)
+            v = add(v, cross(om, P)) if moved else v
+            new.append((nm.vec(rotate_back(R, om), f"Jw{i}_{j}"), nm.vec(rotate_back(R, v), f"Jv{i}_{j}")))
+        own = (u, ZERO3) if joint.rotates else (ZERO3, u)
         jac = new + [tuple(tuple(sp.sympify(x) for x in e) for e in own)]
         phi = _phi(nm, w, wd, a, U, pr, j)
         for i, (om, v) in enumerate(jac):
@@ -393,8 +393,8 @@ def regressor(chain, form: str = "auto", order: str = "khalil", friction=False, 
     if form == "closed":
         Y = _closed(chain, model, names, kinds)
         return RegressorMatrix.make(Y, quantity="Y", chain=model, method="newton-euler")
-    nm = _Namer(model)
-    frames = _frames(model, nm.b, nm.trig, (None,) * len(model.steps))
+    nm = Namer(model)
+    frames = joint_frames(model, nm.b, nm.trig, (None,) * len(model.steps))
     coords = tuple(model.coordinates)
     qd = {q: q.rate for q in coords}
     qdd = {q: q.rate.rate for q in coords}
@@ -402,7 +402,7 @@ def regressor(chain, form: str = "auto", order: str = "khalil", friction=False, 
     Y = _permute(Y, len(frames), names)
     if kinds:
         Y = [r + d for r, d in zip(Y, _drive_columns(model, kinds))]
-    _progress(progress, len(frames), len(frames))
+    report_progress(progress, len(frames), len(frames))
     groups = (coords, tuple(model.rates), tuple(q.rate.rate for q in coords))
     return Program(nm.b.assignments, sp.Matrix(Y), sum(groups, ()), "Y", None, model.name,
                    parameters=model.parameters, arg_groups=groups, share=False)

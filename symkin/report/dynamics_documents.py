@@ -342,7 +342,7 @@ def base_parameters_derivation(chain, friction: bool = False, armature: bool = F
     ----------
     Khalil and Bennis (1995); Khalil and Dombre, §9.8 and ch. 12 (the identification model ``τ = Y_b π_b``).
     """
-    from ..dynamics.base_parameters import _latex_name, base_parameters
+    from ..dynamics.base_parameters import base_parameters, latex_name
 
     bp = base_parameters(chain, method=method, friction=friction, armature=armature)
     doc = Derivation(title if title is not None else f"{display_name(chain.name)}: base inertial parameters", author)
@@ -368,7 +368,7 @@ def base_parameters_derivation(chain, friction: bool = False, armature: bool = F
         if name == e:
             same.append(name)
         else:
-            doc.equation(_latex_name(name), e, numbered=False, plain=str(name))
+            doc.equation(latex_name(name), e, numbered=False, plain=str(name))
     if same:
         doc.paragraph(["Unchanged: ", *comma_parts(same), "."], plain="Unchanged: "
                       + ", ".join(map(str, same)) + ".")
